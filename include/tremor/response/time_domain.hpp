@@ -1,0 +1,63 @@
+// Time-domain behaviour: exact discretisation, impulse responses, settling times, simulation.
+#pragma once
+
+#include "tremor/model/limb_model.hpp"
+#include "tremor/response/state_space.hpp"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace tremor {
+
+/// Exact first-order-hold discretisation of x' = A x + B u for a step dt: with u linear between
+/// samples, x_{k+1} = phi x_k + gamma0 u_k + gamma1 (u_{k+1} - u_k), all three blocks read off
+/// exp([[A dt, B dt, 0], [0, 0, 1], [0, 0, 0]]) (Franklin, Powell & Workman, Digital Control, 6.3).
+/// Exact for piecewise-linear inputs with breakpoints on the grid.
+struct Discretisation {
+  double dt_s = 0;
+  Eigen::MatrixXd phi;     ///< N x N
+  Eigen::MatrixXd gamma0;  ///< N x m
+  Eigen::MatrixXd gamma1;  ///< N x m
+};
+Discretisation discretise_first_order_hold(const StateSpace& ss, double dt_s);
+
+/// 2% settling time of a sampled response: the time after which |y(t) - y_final| stays below
+/// `fraction` times the largest |y(t) - y_final| (the definition of MATLAB's stepinfo/lsiminfo),
+/// interpolated linearly between samples. NaN if y never leaves y_final; +infinity if the last
+/// sample is still outside the band (the record is too short).
+double settling_time(const Eigen::VectorXd& time_s, const Eigen::VectorXd& y, double y_final,
+                     double fraction = 0.02);
+
+struct ImpulseOptions {
+  double dt_s = 1e-3;
+  /// Record length (s); 0 chooses 2 ln(1000) / sigma_min, sigma_min the slowest decay rate of
+  /// the model, so every response has decayed by a factor of a million.
+  double duration_s = 0.0;
+};
+
+/// Responses of every DOF to a unit impulse of activity in each muscle (a.u. s).
+struct ImpulseResponses {
+  Eigen::VectorXd time_s;                    ///< T samples from 0
+  std::vector<Eigen::MatrixXd> displacement; ///< [muscle]: T x n (rad per a.u. s)
+  Eigen::MatrixXd settling_time_s;           ///< n x m, 2% settling time of each pair
+};
+ImpulseResponses impulse_responses(const LimbModel& model, const ImpulseOptions& options = {});
+
+/// Slowest decay rate of the whole model (1/s): min over muscles of 1/max(t1, t2) and over the
+/// impedance poles of -Re(lambda).
+double slowest_decay_rate(const LimbModel& model);
+
+/// Time series of a simulation from rest, sampled every dt (T samples from t = 0).
+struct Simulation {
+  Eigen::VectorXd time_s;        ///< T
+  Eigen::MatrixXd activity;      ///< T x m (a.u.)
+  Eigen::MatrixXd force_n;       ///< T x m (N)
+  Eigen::MatrixXd torque_n_m;    ///< T x n (N m)
+  Eigen::MatrixXd displacement;  ///< T x n (rad)
+};
+
+/// Response from rest to an activity record (T x m, samples dt apart, linear in between).
+Simulation simulate(const LimbModel& model, const Eigen::MatrixXd& activity, double dt_s);
+
+}  // namespace tremor

@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""Converts the reference parameter file (limb-parameters.json, the digest of the published and
+lab parameter sets) into the project's limb-model files under problems/models/.
+
+Usage: scripts/convert_reference_models.py PATH/TO/limb-parameters.json [OUT_DIR]
+
+Run once when the reference data change; the converted files are committed, each with its
+provenance, so the tool itself never needs the reference file.
+"""
+import json
+import sys
+from pathlib import Path
+
+
+def model(name, provenance, ref, q, I, D, K, M, jac=None, jac_prov=None):
+    out = {
+        "format": "tremor-limb-model/1",
+        "name": name,
+        "provenance": provenance,
+        "dofs": [d["name"] for d in ref["dofs"]],
+        "t1_s": ref["excitation_contraction"]["t1_s"],
+        "t2_s": ref["excitation_contraction"]["t2_s"],
+        "muscles": [{"name": m["name"], "peak_force_N": m["peak_force_N"]} for m in ref["muscles"]],
+        "moment_arm_m": M,
+        "inertia_kg_m2": I,
+        "damping_N_m_s_per_rad": D,
+        "stiffness_N_m_per_rad": K,
+    }
+    if q is not None:
+        out["posture_rad"] = q
+    if jac is not None:
+        out["hand_jacobian"] = jac
+        out["hand_jacobian_provenance"] = jac_prov
+    return out
+
+
+def main():
+    ref_path = Path(sys.argv[1])
+    out_dir = Path(sys.argv[2]) if len(sys.argv) > 2 else Path(__file__).resolve().parent.parent / "problems" / "models"
+    ref = json.loads(ref_path.read_text())
+    sets = ref["parameter_sets"]
+    common = ("Corie & Charles 2019, J Biomech Eng 141:081001, doi 10.1115/1.4043442; impedance block from "
+              "Davidson & Charles 2017, Ann Biomed Eng 45:1133, doi 10.1007/s10439-016-1765-5. "
+              "Excitation-contraction t1 = 30 ms, t2 = 40 ms for every muscle; peak forces of the 50th percentile male. ")
+    files = {}
+    pd = sets["published_default"]
+    files["corie2019_default"] = model(
+        "corie2019_default",
+        common + pd["what"] + " Source: " + pd["source"] + ".",
+        ref, pd["q_rad"], pd["I"], pd["D"], pd["K"], pd["M"])
+    lab = sets["lab_4_postures"]
+    for i in range(1, 5):
+        p = lab["postures"][f"posture_{i}"]
+        files[f"lab_posture_{i}"] = model(
+            f"lab_posture_{i}",
+            common + f"Lab posture {i} of 4. " + lab["what"] + " Source: " + lab["source"] + ".",
+            ref, p.get("q_rad"), p["I"], lab["D"], lab["K"], p["M"])
+    avg = sets["average_7_postures"]
+    for i in range(1, 8):
+        p = avg["postures"][f"P{i}"]
+        files[f"average_posture_{i}"] = model(
+            f"average_posture_{i}",
+            common + f"Averaged posture P{i} of 7. " + avg["what"] + " D and K of the published default posture. Source: " + avg["source"] + ".",
+            ref, p["q_rad"], p["I"], pd["D"], pd["K"], p["M"], p["hand_jacobian"],
+            "Hand Jacobian of the same source (field Jac): rows hand linear velocity x, y, z (m/s per rad/s), then angular velocity (rad/s per rad/s).")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    for name, m in files.items():
+        (out_dir / f"{name}.json").write_text(json.dumps(m, indent=2) + "\n")
+        print(f"wrote {out_dir / (name + '.json')}")
+
+
+if __name__ == "__main__":
+    main()

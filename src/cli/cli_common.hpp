@@ -1,0 +1,38 @@
+// Shared pieces of the command-line front end.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace tremor::cli {
+
+/// A bad command-line value: exit code 2, like a bad input file.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Each command file adds its subcommand and returns the action to run when it is chosen.
+using Action = std::function<int()>;
+struct Command {
+  CLI::App* app;
+  Action run;
+};
+
+Command add_response(CLI::App& app);
+Command add_modes(CLI::App& app);
+Command add_impulse(CLI::App& app);
+Command add_simulate(CLI::App& app);
+
+/// Parses "LO:HI:STEP" (Hz) into a grid; throws UsageError.
+std::vector<double> parse_band(const std::string& text);
+/// Writes text to `path` atomically, or to stdout when path is empty or "-".
+void emit(const std::string& path, const std::string& text);
+/// A progress line on stderr (only when stderr is a terminal or `force`).
+void progress(const std::string& line);
+
+}  // namespace tremor::cli

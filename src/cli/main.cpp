@@ -1,0 +1,82 @@
+// tremor: tremor propagation in the upper limb and the design of suppression interventions.
+#include "cli_common.hpp"
+
+#include "tremor/io/input_error.hpp"
+#include "tremor/model/limb_model.hpp"
+#include "tremor/report/files.hpp"
+
+#include <cstdio>
+#include <sstream>
+#include "tremor/response/frequency_response.hpp"
+#include <iostream>
+#include <unistd.h>
+
+namespace tremor::cli {
+
+std::vector<double> parse_band(const std::string& text) {
+  double lo = 0, hi = 0, step = 0;
+  char c1 = 0, c2 = 0;
+  std::istringstream in(text);
+  if (!(in >> lo >> c1 >> hi >> c2 >> step) || c1 != ':' || c2 != ':' || !in.eof())
+    throw UsageError("--band: expected LO:HI:STEP in Hz (for example 4:12:0.5), found '" + text + "'");
+  try {
+    return frequency_grid(lo, hi, step);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--band: " + std::string(e.what()) + ", found '" + text + "'");
+  }
+}
+
+void emit(const std::string& path, const std::string& text) {
+  if (path.empty() || path == "-") {
+    std::cout << text;
+    std::cout.flush();
+  } else {
+    write_file_atomically(path, text);
+  }
+}
+
+void progress(const std::string& line) {
+  if (::isatty(STDERR_FILENO)) std::cerr << "\r" << line << "\033[K" << std::flush;
+  else std::cerr << line << "\n";
+}
+
+}  // namespace tremor::cli
+
+int main(int argc, char** argv) {
+  using namespace tremor::cli;
+  CLI::App app{"tremor: tremor propagation in the upper limb (Corie & Charles 2019 model) and the design of\n"
+               "suppression interventions. Exit codes: 0 success, 1 failed run, 2 bad input.",
+               "tremor"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("tremor 0.1.0"));
+  std::vector<Command> commands{add_response(app), add_modes(app), add_impulse(app), add_simulate(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    for (auto& c : commands)
+      if (c.app->parsed()) return c.run();
+  } catch (const tremor::InputError& e) {
+    std::cerr << "tremor: error: " << e.what() << "\n";
+    return 2;
+  } catch (const UsageError& e) {
+    std::cerr << "tremor: error: " << e.what() << "\n";
+    return 2;
+  } catch (const tremor::ModelError& e) {
+    std::cerr << "tremor: error: the model is refused: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "tremor: error: " << e.what() << "\n";
+    return 2;
+  } catch (const tremor::OutputError& e) {
+    std::cerr << "tremor: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "tremor: failed: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,200 @@
+#include "json_reader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace tremor {
+
+InputError::InputError(std::string file, std::string pointer, std::string expected, std::string found)
+    : std::runtime_error(file + ": " + (pointer.empty() ? std::string("(document)") : pointer) + ": expected " +
+                         expected + ", found " + found),
+      file_(std::move(file)),
+      pointer_(std::move(pointer)),
+      expected_(std::move(expected)),
+      found_(std::move(found)) {}
+
+namespace io_detail {
+
+std::string describe(const nlohmann::json& v) {
+  std::string type;
+  switch (v.type()) {
+    case nlohmann::json::value_t::null: return "null";
+    case nlohmann::json::value_t::boolean: return v.get<bool>() ? "true" : "false";
+    case nlohmann::json::value_t::string: type = "a string"; break;
+    case nlohmann::json::value_t::number_integer:
+    case nlohmann::json::value_t::number_unsigned:
+    case nlohmann::json::value_t::number_float: return v.dump();
+    case nlohmann::json::value_t::array: return "an array of " + std::to_string(v.size());
+    case nlohmann::json::value_t::object: return "an object";
+    default: return "a " + std::string(v.type_name());
+  }
+  std::string text = v.dump();
+  if (text.size() > 60) text = text.substr(0, 57) + "...\"";
+  return type + " " + text;
+}
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // nlohmann's byte offset is 1-based; turn it into line and column for the reader.
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+    }
+    std::string what = e.what();
+    const auto colon = what.rfind(": ");
+    throw InputError(source, "", "valid JSON",
+                     "a syntax error at line " + std::to_string(line) + ", column " + std::to_string(col) +
+                         (colon == std::string::npos ? "" : " (" + what.substr(colon + 2) + ")"));
+  }
+}
+
+nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "a readable file", "none could be opened");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_json_text(text.str(), path);
+}
+
+std::string pointer_token(const std::string& key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+void Node::fail(const std::string& expected, const std::string& found) const {
+  throw InputError(file_, pointer_, expected, found);
+}
+
+void Node::expect_object() const {
+  if (!value_->is_object()) fail("an object");
+}
+
+void Node::expect_array() const {
+  if (!value_->is_array()) fail("an array");
+}
+
+bool Node::has(const std::string& key) const { return value_->is_object() && value_->contains(key); }
+
+Node Node::at(const std::string& key) const {
+  expect_object();
+  auto it = value_->find(key);
+  if (it == value_->end()) throw InputError(file_, pointer_ + "/" + pointer_token(key), "a value for required key '" + key + "'", "no such key");
+  return Node(*it, file_, pointer_ + "/" + pointer_token(key));
+}
+
+std::optional<Node> Node::find(const std::string& key) const {
+  expect_object();
+  auto it = value_->find(key);
+  if (it == value_->end() || it->is_null()) return std::nullopt;
+  return Node(*it, file_, pointer_ + "/" + pointer_token(key));
+}
+
+Node Node::at(std::size_t index) const {
+  expect_array();
+  if (index >= value_->size())
+    fail("an array with at least " + std::to_string(index + 1) + " entries", "an array of " + std::to_string(value_->size()));
+  return Node((*value_)[index], file_, pointer_ + "/" + std::to_string(index));
+}
+
+std::size_t Node::size() const {
+  expect_array();
+  return value_->size();
+}
+
+void Node::allow_only(const std::vector<std::string>& allowed) const {
+  expect_object();
+  for (auto it = value_->begin(); it != value_->end(); ++it) {
+    bool ok = false;
+    for (const auto& a : allowed) ok = ok || a == it.key();
+    if (!ok) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError(file_, pointer_ + "/" + pointer_token(it.key()), "one of the keys " + list,
+                       "unknown key '" + it.key() + "'");
+    }
+  }
+}
+
+double Node::number() const {
+  if (!value_->is_number()) fail("a number");
+  const double v = value_->get<double>();
+  if (!std::isfinite(v)) fail("a finite number");
+  return v;
+}
+
+double Node::positive_number() const {
+  const double v = number();
+  if (!(v > 0)) fail("a positive number");
+  return v;
+}
+
+double Node::non_negative_number() const {
+  const double v = number();
+  if (!(v >= 0)) fail("a non-negative number");
+  return v;
+}
+
+long Node::integer() const {
+  if (!value_->is_number_integer()) fail("an integer");
+  return value_->get<long>();
+}
+
+bool Node::boolean() const {
+  if (!value_->is_boolean()) fail("true or false");
+  return value_->get<bool>();
+}
+
+std::string Node::string() const {
+  if (!value_->is_string()) fail("a string");
+  return value_->get<std::string>();
+}
+
+std::vector<std::string> Node::string_list() const {
+  expect_array();
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < value_->size(); ++i) out.push_back(at(i).string());
+  return out;
+}
+
+std::vector<double> Node::number_list() const {
+  expect_array();
+  std::vector<double> out;
+  for (std::size_t i = 0; i < value_->size(); ++i) out.push_back(at(i).number());
+  return out;
+}
+
+Eigen::VectorXd Node::vector(Eigen::Index size) const {
+  expect_array();
+  if (size >= 0 && static_cast<Eigen::Index>(value_->size()) != size)
+    fail("an array of " + std::to_string(size) + " numbers");
+  Eigen::VectorXd out(static_cast<Eigen::Index>(value_->size()));
+  for (std::size_t i = 0; i < value_->size(); ++i) out(static_cast<Eigen::Index>(i)) = at(i).number();
+  return out;
+}
+
+Eigen::MatrixXd Node::matrix(Eigen::Index rows, Eigen::Index cols) const {
+  expect_array();
+  const auto r = static_cast<Eigen::Index>(value_->size());
+  if (rows >= 0 && r != rows) fail("an array of " + std::to_string(rows) + " rows");
+  if (r == 0) fail("a non-empty array of rows");
+  const Eigen::Index c = cols >= 0 ? cols : static_cast<Eigen::Index>(at(0).size());
+  Eigen::MatrixXd out(r, c);
+  for (Eigen::Index i = 0; i < r; ++i) {
+    const Node row = at(static_cast<std::size_t>(i));
+    row.expect_array();
+    if (static_cast<Eigen::Index>(row.size()) != c) row.fail("a row of " + std::to_string(c) + " numbers");
+    for (Eigen::Index j = 0; j < c; ++j) out(i, j) = row.at(static_cast<std::size_t>(j)).number();
+  }
+  return out;
+}
+
+}  // namespace io_detail
+}  // namespace tremor

@@ -1,0 +1,64 @@
+// Private helper of the io layer: typed access to a JSON document that reports every failure as an
+// InputError with file, JSON pointer, expected and found.
+#pragma once
+
+#include "tremor/io/input_error.hpp"
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tremor::io_detail {
+
+/// Short description of a JSON value for "found ...": its type and, if small, its text.
+std::string describe(const nlohmann::json& value);
+
+/// Parses a whole file; throws InputError for an unreadable file or malformed JSON.
+nlohmann::json read_json_file(const std::string& path);
+nlohmann::json parse_json_text(const std::string& text, const std::string& source);
+
+class Node {
+ public:
+  Node(const nlohmann::json& value, std::string file, std::string pointer)
+      : value_(&value), file_(std::move(file)), pointer_(std::move(pointer)) {}
+
+  const nlohmann::json& json() const { return *value_; }
+  const std::string& pointer() const { return pointer_; }
+  const std::string& file() const { return file_; }
+
+  [[noreturn]] void fail(const std::string& expected, const std::string& found) const;
+  [[noreturn]] void fail(const std::string& expected) const { fail(expected, describe(*value_)); }
+
+  bool has(const std::string& key) const;
+  Node at(const std::string& key) const;  ///< required member
+  std::optional<Node> find(const std::string& key) const;
+  Node at(std::size_t index) const;
+  std::size_t size() const;  ///< array length (fails unless an array)
+  void expect_object() const;
+  void expect_array() const;
+  /// Fails for any member not in `allowed` (catches misspelt keys).
+  void allow_only(const std::vector<std::string>& allowed) const;
+
+  double number() const;
+  double positive_number() const;
+  double non_negative_number() const;
+  long integer() const;
+  bool boolean() const;
+  std::string string() const;
+  std::vector<std::string> string_list() const;
+  std::vector<double> number_list() const;
+  Eigen::VectorXd vector(Eigen::Index size = -1) const;  ///< -1: any length
+  Eigen::MatrixXd matrix(Eigen::Index rows = -1, Eigen::Index cols = -1) const;
+
+ private:
+  const nlohmann::json* value_;
+  std::string file_, pointer_;
+};
+
+/// Escapes a key for use in a JSON pointer (RFC 6901: ~ as ~0, / as ~1).
+std::string pointer_token(const std::string& key);
+
+}  // namespace tremor::io_detail

@@ -1,0 +1,105 @@
+#include "tremor/io/model_io.hpp"
+
+#include "json_reader.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace tremor {
+
+namespace {
+
+using io_detail::Node;
+
+constexpr const char* model_format = "tremor-limb-model/1";
+
+LimbModel read_model(const Node& root) {
+  root.expect_object();
+  root.allow_only({"format", "name", "provenance", "dofs", "muscles", "t1_s", "t2_s", "moment_arm_m",
+                   "inertia_kg_m2", "damping_N_m_s_per_rad", "stiffness_N_m_per_rad", "posture_rad",
+                   "hand_jacobian", "hand_jacobian_provenance", "notes"});
+  const Node format = root.at("format");
+  if (format.string() != model_format) format.fail("\"" + std::string(model_format) + "\"");
+  LimbModel model;
+  model.name = root.at("name").string();
+  if (auto p = root.find("provenance")) model.provenance = p->string();
+  model.dof_names = root.at("dofs").string_list();
+  if (model.dof_names.empty()) root.at("dofs").fail("at least one DOF name");
+  const double t1 = root.find("t1_s") ? root.at("t1_s").positive_number() : 0.030;
+  const double t2 = root.find("t2_s") ? root.at("t2_s").positive_number() : 0.040;
+  const Node muscles = root.at("muscles");
+  if (muscles.size() == 0) muscles.fail("at least one muscle");
+  for (std::size_t k = 0; k < muscles.size(); ++k) {
+    const Node mu = muscles.at(k);
+    mu.allow_only({"name", "t1_s", "t2_s", "peak_force_N", "meaning"});
+    Muscle m;
+    m.name = mu.at("name").string();
+    m.t1_s = mu.find("t1_s") ? mu.at("t1_s").number() : t1;
+    m.t2_s = mu.find("t2_s") ? mu.at("t2_s").number() : t2;
+    m.peak_force_n = mu.at("peak_force_N").number();
+    model.muscles.push_back(m);
+  }
+  const auto n = static_cast<Eigen::Index>(model.dof_names.size());
+  const auto m = static_cast<Eigen::Index>(model.muscles.size());
+  model.moment_arm_m = root.at("moment_arm_m").matrix(n, m);
+  model.inertia = root.at("inertia_kg_m2").matrix(n, n);
+  model.damping = root.at("damping_N_m_s_per_rad").matrix(n, n);
+  model.stiffness = root.at("stiffness_N_m_per_rad").matrix(n, n);
+  if (auto q = root.find("posture_rad")) model.posture_rad = q->vector(n);
+  if (auto j = root.find("hand_jacobian")) model.hand_jacobian = j->matrix(6, n);
+  if (auto jp = root.find("hand_jacobian_provenance")) model.hand_jacobian_provenance = jp->string();
+  return model;
+}
+
+}  // namespace
+
+LimbModel parse_model(const std::string& text, const std::string& source) {
+  const nlohmann::json doc = io_detail::parse_json_text(text, source);
+  LimbModel model = read_model(Node(doc, source, ""));
+  try {
+    validate(model);
+  } catch (const ModelError& e) {
+    throw InputError(source, e.pointer(), e.expected(), e.found());
+  }
+  return model;
+}
+
+LimbModel load_model(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "a readable model file", "none could be opened");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_model(text.str(), path);
+}
+
+std::string model_to_json(const LimbModel& model) {
+  auto matrix = [](const Eigen::MatrixXd& a) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < a.rows(); ++i) {
+      nlohmann::json row = nlohmann::json::array();
+      for (Eigen::Index j = 0; j < a.cols(); ++j) row.push_back(a(i, j));
+      rows.push_back(row);
+    }
+    return rows;
+  };
+  nlohmann::ordered_json j;
+  j["format"] = model_format;
+  j["name"] = model.name;
+  j["provenance"] = model.provenance;
+  j["dofs"] = model.dof_names;
+  j["muscles"] = nlohmann::json::array();
+  for (const Muscle& mu : model.muscles)
+    j["muscles"].push_back({{"name", mu.name}, {"t1_s", mu.t1_s}, {"t2_s", mu.t2_s}, {"peak_force_N", mu.peak_force_n}});
+  j["moment_arm_m"] = matrix(model.moment_arm_m);
+  j["inertia_kg_m2"] = matrix(model.inertia);
+  j["damping_N_m_s_per_rad"] = matrix(model.damping);
+  j["stiffness_N_m_per_rad"] = matrix(model.stiffness);
+  if (model.posture_rad.size() > 0) j["posture_rad"] = std::vector<double>(model.posture_rad.begin(), model.posture_rad.end());
+  if (model.hand_jacobian) {
+    j["hand_jacobian"] = matrix(*model.hand_jacobian);
+    j["hand_jacobian_provenance"] = model.hand_jacobian_provenance;
+  }
+  return j.dump(2) + "\n";
+}
+
+}  // namespace tremor
