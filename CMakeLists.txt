@@ -26,18 +26,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(Threads REQUIRED)
 
-add_library(tremor_core
-  src/model/limb_model.cpp
-  src/response/frequency_response.cpp
-  src/response/modes.cpp
-  src/response/state_space.cpp
-  src/response/input_signals.cpp
-  src/response/time_domain.cpp
-  src/io/json_input.cpp
-  src/io/model_io.cpp
-  src/report/files.cpp
-  src/report/core_outputs.cpp
-)
+# One .cpp per public header under src/<module>/; src/cli/ holds the command-line front end.
+file(GLOB_RECURSE TREMOR_CORE_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/model/*.cpp ${PROJECT_SOURCE_DIR}/src/response/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/interventions/*.cpp ${PROJECT_SOURCE_DIR}/src/objectives/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/optimise/*.cpp ${PROJECT_SOURCE_DIR}/src/analysis/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/io/*.cpp ${PROJECT_SOURCE_DIR}/src/report/*.cpp)
+add_library(tremor_core ${TREMOR_CORE_SOURCES})
 add_library(tremor::core ALIAS tremor_core)
 target_include_directories(tremor_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -51,10 +46,8 @@ if(TREMOR_NATIVE)
 endif()
 set_target_properties(tremor_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(tremor
-  src/cli/main.cpp
-  src/cli/core_commands.cpp
-)
+file(GLOB TREMOR_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(tremor ${TREMOR_CLI_SOURCES})
 target_link_libraries(tremor PRIVATE tremor_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(tremor PRIVATE -Wall -Wextra)
 
