@@ -1,1 +1,9 @@
+# Benchmarks (Google Benchmark, Debian package libbenchmark-dev). scripts/run-benchmarks.sh builds
+# the target, runs it pinned to one core, and compares it with NumPy and Octave (benchmarks/peers/).
+find_package(benchmark REQUIRED)
 
+add_executable(tremor_benchmarks response_benchmark.cpp peak_flops.cpp)
+target_link_libraries(tremor_benchmarks PRIVATE tremor_core benchmark::benchmark)
+target_compile_options(tremor_benchmarks PRIVATE -Wall -Wextra -Wpedantic)
+# The default model is found relative to the source tree when no --model is given.
+target_compile_definitions(tremor_benchmarks PRIVATE TREMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -82,6 +82,33 @@ CliResult run_cli(const std::string& arguments) {
   return r;
 }
 
+std::string six_digits(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
+const std::vector<std::string>& paper_dof_names() {
+  static const std::vector<std::string> names{"SFE", "SAA", "SIER", "EFE", "FPS", "WFE", "WRUD"};
+  return names;
+}
+
+const std::vector<std::string>& paper_muscle_names() {
+  static const std::vector<std::string> names{"DELT1",   "DELT2",  "DELT3", "PECM2", "BIClong",
+                                              "BICshort", "TRIlong", "TRIlat", "BRA",  "BRD",
+                                              "PT",       "FCR",     "FCU",    "ECR",  "ECU"};
+  return names;
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
 double max_relative_difference(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b, double floor) {
   if (a.rows() != b.rows() || a.cols() != b.cols()) throw std::invalid_argument("size mismatch");
   double worst = 0;

@@ -42,4 +42,26 @@ std::string read_text(const std::string& path);
 /// Largest |a - b| / max(|b|, floor) over all entries.
 double max_relative_difference(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b, double floor = 1e-300);
 
+/// what() of the exception of type E that `f` throws, or "(no exception)" when it returns; an
+/// exception of another type propagates (and fails the test).
+template <class E, class F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "(no exception)";
+}
+
+/// printf("%.6g"), the format of the numbers in ModelError texts (an ostream at precision 6).
+std::string six_digits(double value);
+
+/// The 7 DOF and the 15 muscles of the Corie & Charles (2019) model, in the order of q and u.
+const std::vector<std::string>& paper_dof_names();
+const std::vector<std::string>& paper_muscle_names();
+
+/// Splits one CSV line at commas (no quoting: the tool's CSV never quotes).
+std::vector<std::string> split_csv_line(const std::string& line);
+
 }  // namespace tremor::test

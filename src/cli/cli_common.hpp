@@ -27,6 +27,8 @@ Command add_response(CLI::App& app);
 Command add_modes(CLI::App& app);
 Command add_impulse(CLI::App& app);
 Command add_simulate(CLI::App& app);
+Command add_derive_jacobian(CLI::App& app);
+Command add_analyse(CLI::App& app);
 
 /// Parses "LO:HI:STEP" (Hz) into a grid; throws UsageError.
 std::vector<double> parse_band(const std::string& text);

@@ -49,7 +49,8 @@ int main(int argc, char** argv) {
                "tremor"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("tremor 0.1.0"));
-  std::vector<Command> commands{add_response(app), add_modes(app), add_impulse(app), add_simulate(app)};
+  std::vector<Command> commands{add_response(app), add_modes(app), add_impulse(app), add_simulate(app), add_derive_jacobian(app),
+                                add_analyse(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

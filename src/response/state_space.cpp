@@ -3,9 +3,34 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include <stdexcept>
+
 namespace tremor {
 
-StateSpace state_space(const LimbModel& model) {
+namespace {
+
+StateSpace torque_driven_state_space(const LimbModel& model) {
+  const Eigen::Index n = model.dof_count();
+  const Eigen::MatrixXd inv_i = model.inertia.inverse();
+  StateSpace ss;
+  ss.a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  ss.a.topRightCorner(n, n).setIdentity();
+  ss.a.bottomLeftCorner(n, n) = -inv_i * model.stiffness;
+  ss.a.bottomRightCorner(n, n) = -inv_i * model.damping;
+  ss.b = Eigen::MatrixXd::Zero(2 * n, n);
+  ss.b.bottomRows(n) = inv_i;
+  ss.displacement = Eigen::MatrixXd::Zero(n, 2 * n);
+  ss.displacement.leftCols(n).setIdentity();
+  ss.force = Eigen::MatrixXd::Zero(0, 2 * n);
+  ss.torque = Eigen::MatrixXd::Zero(n, 2 * n);  // the torque is the input itself
+  return ss;
+}
+
+}  // namespace
+
+StateSpace state_space(const LimbModel& model, Submodel input) {
+  if (input == Submodel::impedance) return torque_driven_state_space(model);
+  if (input != Submodel::full) throw std::invalid_argument("a state-space model is driven by muscle activity (full) or joint torque (impedance)");
   const Eigen::Index n = model.dof_count();
   const Eigen::Index m = model.muscle_count();
   const Eigen::Index N = 2 * m + 2 * n;
@@ -44,14 +69,9 @@ Eigen::MatrixXcd state_space_response(const StateSpace& ss, double omega) {
 
 ModalForm modal_form(const LimbModel& model) {
   const Eigen::Index n = model.dof_count();
-  const Eigen::MatrixXd inv_i = model.inertia.inverse();
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  a.topRightCorner(n, n).setIdentity();
-  a.bottomLeftCorner(n, n) = -inv_i * model.stiffness;
-  a.bottomRightCorner(n, n) = -inv_i * model.damping;
-  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(2 * n, n);
-  b.bottomRows(n) = inv_i;
-  Eigen::EigenSolver<Eigen::MatrixXd> eig(a, true);
+  const StateSpace joint = torque_driven_state_space(model);
+  const Eigen::MatrixXd& b = joint.b;
+  Eigen::EigenSolver<Eigen::MatrixXd> eig(joint.a, true);
   ModalForm mf;
   mf.poles = eig.eigenvalues();
   const Eigen::MatrixXcd v = eig.eigenvectors();

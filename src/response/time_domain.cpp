@@ -59,9 +59,9 @@ ImpulseResponses impulse_responses(const LimbModel& model, const ImpulseOptions&
   if (!(std::isfinite(opt.dt_s) && opt.dt_s > 0)) throw std::invalid_argument("time step must be positive (s)");
   const double duration = opt.duration_s > 0 ? opt.duration_s : 2.0 * std::log(1000.0) / slowest_decay_rate(model);
   const auto steps = static_cast<Eigen::Index>(std::ceil(duration / opt.dt_s)) + 1;
-  const StateSpace ss = state_space(model);
+  const StateSpace ss = state_space(model, opt.input);
   const Eigen::MatrixXd phi = (ss.a * opt.dt_s).exp();
-  const Eigen::Index n = model.dof_count(), m = model.muscle_count();
+  const Eigen::Index n = model.dof_count(), m = ss.b.cols();
   ImpulseResponses out;
   out.time_s = Eigen::VectorXd::LinSpaced(steps, 0.0, static_cast<double>(steps - 1) * opt.dt_s);
   out.displacement.assign(static_cast<std::size_t>(m), Eigen::MatrixXd(steps, n));
@@ -80,12 +80,12 @@ ImpulseResponses impulse_responses(const LimbModel& model, const ImpulseOptions&
   return out;
 }
 
-Simulation simulate(const LimbModel& model, const Eigen::MatrixXd& activity, double dt) {
-  const Eigen::Index m = model.muscle_count();
+Simulation simulate(const LimbModel& model, const Eigen::MatrixXd& activity, double dt, Submodel input_kind) {
+  const StateSpace ss = state_space(model, input_kind);
+  const Eigen::Index m = ss.b.cols();
   if (activity.cols() != m)
-    throw std::invalid_argument("simulate: expected " + std::to_string(m) + " activity columns, got " +
+    throw std::invalid_argument("simulate: expected " + std::to_string(m) + " input columns, got " +
                                 std::to_string(activity.cols()));
-  const StateSpace ss = state_space(model);
   const Discretisation d = discretise_first_order_hold(ss, dt);
   const Eigen::Index steps = activity.rows();
   Eigen::MatrixXd states(ss.state_count(), steps);
@@ -102,7 +102,7 @@ Simulation simulate(const LimbModel& model, const Eigen::MatrixXd& activity, dou
   s.time_s = Eigen::VectorXd::LinSpaced(steps, 0.0, static_cast<double>(steps - 1) * dt);
   s.activity = activity;
   s.force_n = (ss.force * states).transpose();
-  s.torque_n_m = (ss.torque * states).transpose();
+  s.torque_n_m = input_kind == Submodel::impedance ? activity : Eigen::MatrixXd((ss.torque * states).transpose());
   s.displacement = (ss.displacement * states).transpose();
   return s;
 }

@@ -43,8 +43,13 @@ Eigen::VectorXcd excitation_gains(const LimbModel& model, double omega_rad_s);
 Eigen::MatrixXcd dynamic_stiffness(const LimbModel& model, double omega_rad_s);
 
 /// Preallocated storage for repeated evaluation of one model's (or one size's) response.
-/// After full() or force(), lu() holds the factorisation of Z(w) for further solves
-/// (the derivative dG = -Z^-1 dZ G of the objectives layer reuses it).
+/// After full(), force() or impedance(), solve() reuses the factorisation of Z(w) for further
+/// right-hand sides (the derivative dG = -Z^-1 dZ G of the objectives layer needs it).
+///
+/// Z is factorised by Gaussian elimination with partial pivoting on the rows [Z | B] (B the
+/// right-hand side of the call: M diag(G1), M or I), laid out as separate real and imaginary
+/// blocks of 8 doubles so that each row operation is a few vector multiply-adds; the kernel is
+/// compiled for AVX-512, AVX2 and baseline x86-64 and picked at load time (GCC on x86-64).
 class ResponseWorkspace {
  public:
   explicit ResponseWorkspace(const LimbModel& model);
@@ -56,15 +61,42 @@ class ResponseWorkspace {
   /// G3 (torque to displacement) into `out` (n x n).
   void impedance(const LimbModel& model, double omega_rad_s, Eigen::MatrixXcd& out);
 
-  const Eigen::PartialPivLU<Eigen::MatrixXcd>& lu() const { return lu_; }
+  /// Z(w) X = rhs (n x any) by the factorisation of the last full(), force() or impedance(), into
+  /// `out`. Throws std::logic_error before the first of those calls or if rhs has not n rows.
+  void solve(const Eigen::MatrixXcd& rhs, Eigen::MatrixXcd& out) const;
+
+  /// Eigen's factorisation of the same Z(w), for code written against PartialPivLU. It is computed
+  /// on the first call after each evaluation, a second factorisation: prefer solve().
+  const Eigen::PartialPivLU<Eigen::MatrixXcd>& lu() const;
   const Eigen::VectorXcd& last_excitation_gains() const { return gains_; }
 
  private:
-  void factorise(const LimbModel& model, double omega_rad_s);
-  Eigen::MatrixXcd z_;
-  Eigen::MatrixXcd rhs_;
+  /// 8 doubles, one cache line: the unit of every row operation.
+  struct alignas(64) LaneBlock {
+    double lane[8];
+  };
+  enum class RightHandSide { moment_arms_times_gains, moment_arms, identity };
+
+  void evaluate(const LimbModel& model, double omega_rad_s, RightHandSide rhs, Eigen::MatrixXcd& out);
+  void reserve(Eigen::Index dofs, Eigen::Index rhs_columns);
+
+  Eigen::Index dofs_ = 0;         ///< n
+  Eigen::Index rhs_columns_ = 0;  ///< columns of B in the last evaluation
+  std::size_t z_blocks_ = 0;      ///< blocks per row holding Z (n padded to a multiple of 8)
+  std::size_t row_blocks_ = 0;    ///< blocks per row part (real or imaginary): Z then B
+  bool factorised_ = false;
+  /// Row i: real blocks at [2 i row_blocks_, (2 i + 1) row_blocks_), then its imaginary blocks.
+  /// After the evaluation the Z part of row pivot_rows_[k] is row k of U (zeros left of k) and
+  /// its B part is row k of the solution.
+  std::vector<LaneBlock> rows_;
+  std::vector<LaneBlock> z_copy_;      ///< Z as filled, same layout without B (for lu())
+  std::vector<LaneBlock> rhs_gains_;   ///< real then imaginary blocks of the column scaling
+  std::vector<int> pivot_rows_;        ///< physical row chosen as pivot at step k
+  std::vector<double> lower_;          ///< multipliers: (real, imaginary) of L at [row][step]
+  std::vector<double> pivot_inverse_;  ///< (real, imaginary) of 1 / U(k, k)
   Eigen::VectorXcd gains_;
-  Eigen::PartialPivLU<Eigen::MatrixXcd> lu_;
+  mutable Eigen::PartialPivLU<Eigen::MatrixXcd> lu_;
+  mutable bool lu_current_ = false;
 };
 
 /// A submodel's complex matrix at one frequency (Hz).

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "tremor/model/limb_model.hpp"
+#include "tremor/response/frequency_response.hpp"
 
 #include <Eigen/Core>
 
@@ -16,14 +17,18 @@ namespace tremor {
 
 struct StateSpace {
   Eigen::MatrixXd a;             ///< N x N, N = 2 m + 2 n
-  Eigen::MatrixXd b;             ///< N x m (activity, a.u.)
+  Eigen::MatrixXd b;             ///< N x inputs (activity in a.u., or torque in N m)
   Eigen::MatrixXd displacement;  ///< n x N output map to q (rad)
   Eigen::MatrixXd force;         ///< m x N output map to f (N)
   Eigen::MatrixXd torque;        ///< n x N output map to tau = M f (N m)
   Eigen::Index state_count() const { return a.rows(); }
 };
 
-StateSpace state_space(const LimbModel& model);
+/// `input` chooses what drives the model: Submodel::full (muscle activity, the default, states as
+/// above) or Submodel::impedance (joint torque in N m straight into the impedance block, the
+/// Davidson & Charles 2017 study: states [q, q'], b = [0; I^-1], force and torque maps empty and
+/// the identity respectively).
+StateSpace state_space(const LimbModel& model, Submodel input = Submodel::full);
 
 /// G(jw) = C (jw I - A)^-1 B for the displacement output: an independent route to the
 /// direct solve, used by the tests.

@@ -34,13 +34,15 @@ struct ImpulseOptions {
   /// Record length (s); 0 chooses 2 ln(1000) / sigma_min, sigma_min the slowest decay rate of
   /// the model, so every response has decayed by a factor of a million.
   double duration_s = 0.0;
+  /// Submodel::full: impulses of muscle activity (a.u. s); Submodel::impedance: of joint torque (N m s).
+  Submodel input = Submodel::full;
 };
 
-/// Responses of every DOF to a unit impulse of activity in each muscle (a.u. s).
+/// Responses of every DOF to a unit impulse in each input (a muscle's activity, or a DOF's torque).
 struct ImpulseResponses {
   Eigen::VectorXd time_s;                    ///< T samples from 0
-  std::vector<Eigen::MatrixXd> displacement; ///< [muscle]: T x n (rad per a.u. s)
-  Eigen::MatrixXd settling_time_s;           ///< n x m, 2% settling time of each pair
+  std::vector<Eigen::MatrixXd> displacement; ///< [input]: T x n (rad per a.u. s, or per N m s)
+  Eigen::MatrixXd settling_time_s;           ///< n x inputs, 2% settling time of each pair
 };
 ImpulseResponses impulse_responses(const LimbModel& model, const ImpulseOptions& options = {});
 
@@ -51,13 +53,14 @@ double slowest_decay_rate(const LimbModel& model);
 /// Time series of a simulation from rest, sampled every dt (T samples from t = 0).
 struct Simulation {
   Eigen::VectorXd time_s;        ///< T
-  Eigen::MatrixXd activity;      ///< T x m (a.u.)
-  Eigen::MatrixXd force_n;       ///< T x m (N)
+  Eigen::MatrixXd activity;      ///< T x inputs: activity (a.u.), or the torque input (N m)
+  Eigen::MatrixXd force_n;       ///< T x m (N); T x 0 for a torque-driven simulation
   Eigen::MatrixXd torque_n_m;    ///< T x n (N m)
   Eigen::MatrixXd displacement;  ///< T x n (rad)
 };
 
-/// Response from rest to an activity record (T x m, samples dt apart, linear in between).
-Simulation simulate(const LimbModel& model, const Eigen::MatrixXd& activity, double dt_s);
+/// Response from rest to an input record (T x inputs, samples dt apart, linear in between):
+/// muscle activity (input Submodel::full, T x m) or joint torque (Submodel::impedance, T x n).
+Simulation simulate(const LimbModel& model, const Eigen::MatrixXd& input, double dt_s, Submodel input_kind = Submodel::full);
 
 }  // namespace tremor

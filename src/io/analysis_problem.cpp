@@ -1,0 +1,168 @@
+#include "tremor/io/analysis_problem.hpp"
+
+#include "json_reader.hpp"
+#include "tremor/io/model_io.hpp"
+
+#include <filesystem>
+
+namespace tremor {
+
+namespace {
+
+using io_detail::Node;
+
+std::string resolve(const std::string& problem_path, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  if (p.is_absolute()) return relative;
+  return (std::filesystem::path(problem_path).parent_path() / p).lexically_normal().string();
+}
+
+PulseTrain read_train(const Node& node, double default_frequency) {
+  node.allow_only({"shape", "frequency_hz", "width_s", "amplitude"});
+  PulseTrain t;
+  t.frequency_hz = default_frequency;
+  if (auto s = node.find("shape")) {
+    try {
+      t.shape = parse_pulse_shape(s->string());
+    } catch (const std::invalid_argument&) {
+      s->fail("one of triangle, rectangle, squared_sine, double_squared_sine, sine");
+    }
+  }
+  if (auto f = node.find("frequency_hz")) t.frequency_hz = f->positive_number();
+  if (auto w = node.find("width_s")) t.width_s = w->positive_number();
+  else if (t.shape == PulseShape::rectangle) t.width_s = 0.020;
+  if (auto a = node.find("amplitude")) t.amplitude = a->number();
+  try {
+    t.check();
+  } catch (const std::invalid_argument& e) {
+    node.fail("a pulse width within one period (1/frequency)",
+              "width " + std::to_string(t.width_s) + " s at " + std::to_string(t.frequency_hz) + " Hz");
+  }
+  return t;
+}
+
+}  // namespace
+
+AnalysisProblem load_analysis_problem(const std::string& path) {
+  const nlohmann::json doc = io_detail::read_json_file(path);
+  const Node root(doc, path, "");
+  root.expect_object();
+  root.allow_only({"format", "name", "description", "model", "input", "band_hz", "reference_frequency_hz", "analyses",
+                   "distal_dofs", "forearm_muscles", "time_domain", "impulse", "sensitivity", "notes"});
+  const Node format = root.at("format");
+  if (format.string() != "tremor-analysis-problem/1") format.fail("\"tremor-analysis-problem/1\"");
+  AnalysisProblem p;
+  p.path = path;
+  StudyOptions& o = p.options;
+  o.name = root.at("name").string();
+  if (auto d = root.find("description")) o.description = d->string();
+  p.model_path = resolve(path, root.at("model").string());
+  p.model = load_model(p.model_path);
+  if (auto in = root.find("input")) {
+    const std::string s = in->string();
+    if (s == "muscle") o.input = Submodel::full;
+    else if (s == "torque") o.input = Submodel::impedance;
+    else in->fail("\"muscle\" (activity in each muscle) or \"torque\" (torque at each DOF)");
+  }
+  if (o.input == Submodel::impedance) o.time_domain_input = p.model.dof_names.back();
+  if (auto b = root.find("band_hz")) {
+    b->allow_only({"low", "high", "step"});
+    o.band_low_hz = b->at("low").non_negative_number();
+    o.band_high_hz = b->at("high").positive_number();
+    if (auto s = b->find("step")) o.band_step_hz = s->positive_number();
+    if (o.band_high_hz < o.band_low_hz) b->at("high").fail("a value at least low (" + std::to_string(o.band_low_hz) + ")");
+  }
+  if (auto f = root.find("reference_frequency_hz")) o.reference_frequency_hz = f->positive_number();
+  if (auto a = root.find("analyses")) {
+    o.analyses.clear();
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const Node item = a->at(i);
+      try {
+        o.analyses.push_back(parse_analysis(item.string()));
+      } catch (const std::invalid_argument&) {
+        std::string list;
+        for (Analysis x : all_analyses()) list += (list.empty() ? "" : ", ") + to_string(x);
+        item.fail("one of " + list);
+      }
+    }
+  }
+  auto check_names = [&](const Node& node, const std::vector<std::string>& allowed, const char* what) {
+    std::vector<std::string> names = node.string_list();
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (std::find(allowed.begin(), allowed.end(), names[i]) == allowed.end())
+        node.at(i).fail(std::string("a ") + what + " of the model", "'" + names[i] + "'");
+    return names;
+  };
+  if (auto d = root.find("distal_dofs")) o.distal_dofs = check_names(*d, p.model.dof_names, "DOF name");
+  if (auto f = root.find("forearm_muscles")) o.forearm_muscles = check_names(*f, p.model.muscle_names(), "muscle name");
+  if (auto td = root.find("time_domain")) {
+    td->allow_only({"input", "shape", "frequency_hz", "width_s", "amplitude", "duration_s", "dt_s"});
+    if (auto in = td->find("input")) {
+      o.time_domain_input = in->string();
+      const auto names = o.input == Submodel::impedance ? p.model.dof_names : p.model.muscle_names();
+      if (std::find(names.begin(), names.end(), o.time_domain_input) == names.end())
+        in->fail(o.input == Submodel::impedance ? "a DOF name of the model" : "a muscle name of the model", "'" + o.time_domain_input + "'");
+    }
+    nlohmann::json train = nlohmann::json::object();
+    for (const char* k : {"shape", "frequency_hz", "width_s", "amplitude"})
+      if (td->json().contains(k)) train[k] = td->json()[k];
+    o.time_domain_train = read_train(Node(train, path, td->pointer()), 5.0);
+    if (auto d = td->find("duration_s")) o.time_domain_duration_s = d->positive_number();
+    if (auto dt = td->find("dt_s")) o.time_step_s = dt->positive_number();
+  }
+  if (auto im = root.find("impulse")) {
+    im->allow_only({"dt_s", "duration_s"});
+    if (auto dt = im->find("dt_s")) o.impulse.dt_s = dt->positive_number();
+    if (auto d = im->find("duration_s")) o.impulse.duration_s = d->non_negative_number();
+  }
+  if (auto s = root.find("sensitivity")) {
+    s->allow_only({"time_constants_ms", "impedance_scales", "pulse_frequency_hz", "pulse_widths_s", "pulse_shapes", "harmonics", "postures"});
+    if (auto tc = s->find("time_constants_ms")) {
+      o.time_constants_s.clear();
+      for (std::size_t i = 0; i < tc->size(); ++i) {
+        const Eigen::VectorXd pair = tc->at(i).vector(2);
+        if (!(pair(0) > 0 && pair(1) > 0)) tc->at(i).fail("two positive time constants [t1, t2] in ms");
+        o.time_constants_s.emplace_back(pair(0) / 1000.0, pair(1) / 1000.0);
+      }
+    }
+    if (auto sc = s->find("impedance_scales")) {
+      o.impedance_scales.clear();
+      for (std::size_t i = 0; i < sc->size(); ++i) o.impedance_scales.push_back(sc->at(i).positive_number());
+    }
+    if (auto pf = s->find("pulse_frequency_hz")) o.pulse_frequency_hz = pf->positive_number();
+    if (auto pw = s->find("pulse_widths_s")) {
+      o.pulse_widths_s.clear();
+      for (std::size_t i = 0; i < pw->size(); ++i) {
+        const double w = pw->at(i).positive_number();
+        if (w > 1.0 / o.pulse_frequency_hz) pw->at(i).fail("a width within one period (" + std::to_string(1.0 / o.pulse_frequency_hz) + " s)");
+        o.pulse_widths_s.push_back(w);
+      }
+    }
+    if (auto ps = s->find("pulse_shapes")) {
+      o.pulse_shapes.clear();
+      for (std::size_t i = 0; i < ps->size(); ++i) o.pulse_shapes.push_back(read_train(ps->at(i), o.pulse_frequency_hz));
+    } else {
+      for (auto& t : o.pulse_shapes) t.frequency_hz = o.pulse_frequency_hz;
+    }
+    if (auto h = s->find("harmonics")) {
+      const long v = h->integer();
+      if (v < 1 || v > 100) h->fail("an integer from 1 to 100");
+      o.harmonics = static_cast<int>(v);
+    }
+    if (auto pos = s->find("postures")) {
+      for (std::size_t i = 0; i < pos->size(); ++i) {
+        const Node item = pos->at(i);
+        item.allow_only({"label", "model"});
+        NamedModel nm;
+        nm.label = item.at("label").string();
+        nm.model = load_model(resolve(path, item.at("model").string()));
+        if (nm.model.dof_names != p.model.dof_names || nm.model.muscle_names() != p.model.muscle_names())
+          item.at("model").fail("a model with the same DOF and muscles as " + p.model_path, "other names in " + nm.model.name);
+        o.postures.push_back(std::move(nm));
+      }
+    }
+  }
+  return p;
+}
+
+}  // namespace tremor
