@@ -1,0 +1,110 @@
+// Tremor objectives and the constraints a designer needs, with analytic gradients.
+//
+// Tremor at output r and frequency w combines the muscles' components Y_rk = (P G(jw))_rk u_k:
+//   sum    T_r = sum_k |Y_rk| a_k                 (phases aligned: the paper's worst case)
+//   rms    T_r = sqrt(sum_k |Y_rk|^2 a_k^2)       (independent random phases)
+//   given  T_r = |sum_k Y_rk a_k exp(j phi_k)|     (input phases supplied)
+// with P the output map (the identity over the DOF, or 1000 Jv for hand displacement in mm) and
+// a_k the input amplitudes. The objective at w is J(w) = sum_r w_r T_r(w), aggregated over
+// frequency. Gradients follow dG = -Z^-1 dZ G for impedance changes (one adjoint solve per
+// frequency, Z being complex symmetric) and dG = G_unit dC for gain changes.
+#pragma once
+
+#include "tremor/interventions/intervention.hpp"
+#include "tremor/model/limb_model.hpp"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tremor {
+
+enum class PhaseAssumption { sum, rms, given };
+PhaseAssumption parse_phase_assumption(const std::string& name);
+std::string to_string(PhaseAssumption p);
+
+/// How the objective combines frequencies (all weights normalised to sum to 1):
+///  single      one frequency
+///  mean        the mean over a grid
+///  weighted    a tremor spectrum: weights per grid frequency
+///  max         the largest J(w) over a grid (not smooth: its gradient is that of the argmax)
+///  smooth_max  the weighted power mean (sum_f q_f J_f^p)^(1/p), p >= 1: smooth, between the mean
+///              (p = 1) and the max (p -> infinity); the default p = 8 lies within 30% of the
+///              max for a 33-point grid in the worst case and is differentiable everywhere.
+enum class FrequencyAggregation { single, mean, weighted, max, smooth_max };
+FrequencyAggregation parse_frequency_aggregation(const std::string& name);
+std::string to_string(FrequencyAggregation a);
+
+struct TremorObjectiveSpec {
+  PhaseAssumption phases = PhaseAssumption::sum;
+  Eigen::VectorXd input_amplitude;  ///< m amplitudes a_k (a.u.); empty = uniform 1
+  Eigen::VectorXd input_phase_rad;  ///< m phases, for PhaseAssumption::given
+  bool hand_output = false;         ///< outputs: hand displacement x, y, z (mm) instead of the DOF
+  Eigen::VectorXd output_weights;   ///< one weight per output (DOF or hand axis); empty = distal DOF / all hand axes
+  std::vector<std::string> output_names;  ///< filled by resolve()
+  FrequencyAggregation aggregation = FrequencyAggregation::mean;
+  std::vector<double> frequencies_hz{4, 5, 6, 7, 8, 9, 10, 11, 12};
+  std::vector<double> frequency_weights;  ///< for weighted; normalised
+  double smooth_max_power = 8.0;
+};
+
+/// Voluntary movement: the driving-point response |G3_ii(jw)| (torque at DOF i to its own
+/// displacement) at each DOF and voluntary frequency may fall by at most `max_loss` relative to
+/// the base model: (1 - max_loss) |G3_ii(base)| - |G3_ii(x)| <= 0.
+struct VoluntaryConstraint {
+  std::vector<double> frequencies_hz{0.5, 1.0, 1.5, 2.0};
+  double max_loss = 0.2;
+};
+
+struct ConstraintSpec {
+  std::optional<VoluntaryConstraint> voluntary;
+  std::optional<double> max_added_mass_kg;
+  std::optional<double> max_weakness_n;
+};
+
+/// Constraint values c(x) <= 0 with names, and (on request) their Jacobian (rows = constraints).
+struct ConstraintValues {
+  std::vector<std::string> names;
+  Eigen::VectorXd values;
+  Eigen::MatrixXd jacobian;
+};
+
+/// Fills output names and default weights for a model; throws std::invalid_argument on size
+/// mismatches or a hand output without a Jacobian.
+TremorObjectiveSpec resolve(const TremorObjectiveSpec& spec, const LimbModel& model);
+
+/// Tremor per output (rows) at each frequency (columns) of a model, for reports and sweeps.
+Eigen::MatrixXd tremor_per_output(const LimbModel& model, const TremorObjectiveSpec& resolved_spec,
+                                  const std::vector<double>& frequencies_hz);
+
+/// Aggregates per-frequency objective values J_f (and gradients, columns) over frequency.
+double aggregate_frequencies(const TremorObjectiveSpec& spec, const Eigen::VectorXd& per_frequency,
+                             const Eigen::MatrixXd* per_frequency_gradient, Eigen::VectorXd* gradient);
+
+/// Objective and constraints of a design on one base model.
+class DesignEvaluator {
+ public:
+  DesignEvaluator(DesignMap map, TremorObjectiveSpec spec, ConstraintSpec constraints = {});
+
+  const DesignMap& map() const { return map_; }
+  const TremorObjectiveSpec& spec() const { return spec_; }
+  const ConstraintSpec& constraint_spec() const { return constraints_; }
+
+  /// J(x), with dJ/dx when gradient is non-null. Throws DesignError for an unphysical x.
+  double objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient = nullptr) const;
+  /// J(w) at each objective frequency, and its gradient columns on request.
+  Eigen::VectorXd objective_per_frequency(const Eigen::VectorXd& x, Eigen::MatrixXd* gradient = nullptr) const;
+  ConstraintValues constraints(const Eigen::VectorXd& x, bool with_jacobian = false) const;
+  Eigen::Index constraint_count() const;
+
+ private:
+  DesignMap map_;
+  TremorObjectiveSpec spec_;
+  ConstraintSpec constraints_;
+  Eigen::MatrixXd output_map_;             ///< P: outputs x n
+  Eigen::MatrixXd base_voluntary_;         ///< n x voluntary frequencies: |G3_ii(base)|
+};
+
+}  // namespace tremor

@@ -1,0 +1,413 @@
+#include "tremor/io/intervention_problem.hpp"
+
+#include "json_reader.hpp"
+#include "tremor/io/model_io.hpp"
+#include "tremor/response/frequency_response.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+namespace tremor {
+
+namespace {
+
+using io_detail::Node;
+
+std::string resolve_path(const std::string& problem_path, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  if (p.is_absolute()) return relative;
+  return (std::filesystem::path(problem_path).parent_path() / p).lexically_normal().string();
+}
+
+std::string list(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::vector<double> read_band(const Node& b) {
+  b.allow_only({"low", "high", "step"});
+  const double lo = b.at("low").non_negative_number();
+  const double hi = b.at("high").non_negative_number();
+  if (hi < lo) b.at("high").fail("a value of at least low (" + num(lo) + ")");
+  const double step = b.find("step") ? b.at("step").positive_number() : 0.5;
+  return frequency_grid(lo, hi, step);
+}
+
+// A named variable {"value", "lower", "upper"} (or a bare number: the value, bounds [0, value]).
+DesignVariable read_variable(const Node& node, const std::string& name, const std::string& unit, bool need_value) {
+  DesignVariable v;
+  v.name = name;
+  v.unit = unit;
+  if (node.json().is_number()) {
+    v.value = node.non_negative_number();
+    v.lower = 0.0;
+    v.upper = v.value;
+    return v;
+  }
+  node.allow_only({"value", "lower", "upper"});
+  v.lower = node.find("lower") ? node.at("lower").number() : 0.0;
+  if (v.lower < 0) node.at("lower").fail(name == "mass" ? "a non-negative mass (kg)" : "a non-negative amount (" + unit + ")");
+  if (need_value && !node.find("value")) node.fail("an object with a \"value\"", "none");
+  v.value = node.find("value") ? node.at("value").number() : v.lower;
+  if (v.value < 0) node.at("value").fail(name == "mass" ? "a non-negative mass (kg)" : "a non-negative amount (" + unit + ")");
+  v.upper = node.find("upper") ? node.at("upper").number() : std::max(v.value, v.lower);
+  if (v.upper < v.lower) node.at("upper").fail("an upper bound of at least the lower bound (" + num(v.lower) + ")", num(v.upper));
+  if (v.value < v.lower || v.value > v.upper)
+    node.at("value").fail("a value within the bounds [" + num(v.lower) + ", " + num(v.upper) + "]", num(v.value));
+  if (name == "reduction" && v.upper > 1.0) node.at("upper").fail("a reduction of at most 1 (the whole gain)", num(v.upper));
+  return v;
+}
+
+struct KindVariables {
+  std::vector<std::pair<std::string, std::string>> keys;  // json key -> variable name
+};
+
+std::vector<DesignVariable> read_kind_variables(const Node& node, InterventionKind kind, bool need_value) {
+  std::vector<DesignVariable> out;
+  switch (kind) {
+    case InterventionKind::joint_impedance:
+      for (const auto& [key, unit] : std::vector<std::pair<std::string, std::string>>{
+               {"inertia", "kg m^2"}, {"damping", "N m s/rad"}, {"stiffness", "N m/rad"}})
+        if (auto v = node.find(key)) out.push_back(read_variable(*v, key, unit, need_value));
+      if (out.empty()) node.fail("at least one of inertia, damping, stiffness", "none");
+      break;
+    case InterventionKind::point_mass:
+      out.push_back(read_variable(node.at("mass_kg"), "mass", "kg", need_value));
+      break;
+    case InterventionKind::muscle_gain:
+      out.push_back(read_variable(node.at("reduction"), "reduction", "1", need_value));
+      break;
+  }
+  return out;
+}
+
+InterventionKind read_kind(const Node& node) {
+  const Node k = node.at("kind");
+  try {
+    return parse_intervention_kind(k.string());
+  } catch (const std::invalid_argument&) {
+    k.fail("one of joint_impedance, point_mass, muscle_gain");
+  }
+}
+
+void check_place(const Node& node, InterventionKind kind, const std::string& place, const LimbModel& model) {
+  if (kind == InterventionKind::joint_impedance) {
+    const auto& d = model.dof_names;
+    if (std::find(d.begin(), d.end(), place) == d.end()) node.fail("a DOF name of the model (" + list(d) + ")", "'" + place + "'");
+  } else if (kind == InterventionKind::muscle_gain) {
+    const auto names = model.muscle_names();
+    if (std::find(names.begin(), names.end(), place) == names.end())
+      node.fail("a muscle name of the model (" + list(names) + ")", "'" + place + "'");
+  }
+}
+
+void check_jacobian(const Node& node, const LimbModel& model, const std::string& model_path) {
+  if (!model.hand_jacobian)
+    node.fail("a model with a hand Jacobian for a point mass", "none in " + model_path + " (model '" + model.name + "')");
+}
+
+TremorObjectiveSpec read_objective(const Node& node, const LimbModel& model) {
+  node.allow_only({"phases", "input", "output", "frequency"});
+  TremorObjectiveSpec s;
+  if (auto p = node.find("phases")) {
+    try {
+      s.phases = parse_phase_assumption(p->string());
+    } catch (const std::invalid_argument&) {
+      p->fail("one of sum, rms, given");
+    }
+  }
+  const auto muscles = model.muscle_names();
+  if (auto in = node.find("input")) {
+    in->allow_only({"distribution", "amplitudes", "default_amplitude", "phases_deg"});
+    std::string dist = in->find("distribution") ? in->at("distribution").string() : (in->find("amplitudes") ? "given" : "uniform");
+    if (dist != "uniform" && dist != "given") in->at("distribution").fail("\"uniform\" or \"given\"");
+    const double fallback = in->find("default_amplitude") ? in->at("default_amplitude").non_negative_number() : (dist == "given" ? 0.0 : 1.0);
+    s.input_amplitude = Eigen::VectorXd::Constant(model.muscle_count(), dist == "uniform" ? 1.0 : fallback);
+    if (auto a = in->find("amplitudes")) {
+      a->expect_object();
+      for (auto it = a->json().begin(); it != a->json().end(); ++it) {
+        const Node item = a->at(it.key());
+        check_place(item, InterventionKind::muscle_gain, it.key(), model);
+        s.input_amplitude(model.muscle_index(it.key())) = item.non_negative_number();
+      }
+    }
+    if (auto ph = in->find("phases_deg")) {
+      ph->expect_object();
+      s.input_phase_rad = Eigen::VectorXd::Zero(model.muscle_count());
+      for (auto it = ph->json().begin(); it != ph->json().end(); ++it) {
+        const Node item = ph->at(it.key());
+        check_place(item, InterventionKind::muscle_gain, it.key(), model);
+        s.input_phase_rad(model.muscle_index(it.key())) = item.number() * 3.14159265358979323846 / 180.0;
+      }
+    }
+    if (s.phases == PhaseAssumption::given && !in->find("phases_deg"))
+      in->fail("\"phases_deg\" (per-muscle phases) for the given phase assumption", "none");
+  } else if (s.phases == PhaseAssumption::given) {
+    node.fail("an \"input\" with \"phases_deg\" for the given phase assumption", "none");
+  }
+  if (auto out = node.find("output")) {
+    out->allow_only({"dofs", "dof_weights", "hand_mm"});
+    if (auto h = out->find("hand_mm"); h && h->boolean()) {
+      if (!model.hand_jacobian) h->fail("a model with a hand Jacobian for hand displacement", "none in model '" + model.name + "'");
+      s.hand_output = true;
+    } else if (auto d = out->find("dofs")) {
+      s.output_weights = Eigen::VectorXd::Zero(model.dof_count());
+      for (std::size_t i = 0; i < d->size(); ++i) {
+        const Node item = d->at(i);
+        check_place(item, InterventionKind::joint_impedance, item.string(), model);
+        s.output_weights(model.dof_index(item.string())) = 1.0;
+      }
+    } else if (auto w = out->find("dof_weights")) {
+      w->expect_object();
+      s.output_weights = Eigen::VectorXd::Zero(model.dof_count());
+      for (auto it = w->json().begin(); it != w->json().end(); ++it) {
+        const Node item = w->at(it.key());
+        check_place(item, InterventionKind::joint_impedance, it.key(), model);
+        s.output_weights(model.dof_index(it.key())) = item.non_negative_number();
+      }
+    }
+  }
+  if (auto f = node.find("frequency")) {
+    f->allow_only({"aggregation", "frequency_hz", "band_hz", "frequencies_hz", "weights", "power"});
+    const Node agg = f->at("aggregation");
+    try {
+      s.aggregation = parse_frequency_aggregation(agg.string());
+    } catch (const std::invalid_argument&) {
+      agg.fail("one of single, mean, weighted, max, smooth_max");
+    }
+    if (s.aggregation == FrequencyAggregation::single) {
+      s.frequencies_hz = {f->at("frequency_hz").positive_number()};
+    } else if (auto b = f->find("band_hz")) {
+      s.frequencies_hz = read_band(*b);
+    } else {
+      s.frequencies_hz.clear();
+      const Node fs = f->at("frequencies_hz");
+      for (std::size_t i = 0; i < fs.size(); ++i) s.frequencies_hz.push_back(fs.at(i).positive_number());
+      if (s.frequencies_hz.empty()) fs.fail("at least one frequency");
+    }
+    if (s.aggregation == FrequencyAggregation::weighted) {
+      const Node w = f->at("weights");
+      if (w.size() != s.frequencies_hz.size()) w.fail("one weight per frequency (" + std::to_string(s.frequencies_hz.size()) + ")");
+      for (std::size_t i = 0; i < w.size(); ++i) s.frequency_weights.push_back(w.at(i).non_negative_number());
+    }
+    if (auto p = f->find("power")) {
+      s.smooth_max_power = p->number();
+      if (s.smooth_max_power < 1) p->fail("a power of at least 1");
+    }
+  }
+  return resolve(s, model);
+}
+
+ConstraintSpec read_constraints(const Node& node) {
+  node.allow_only({"voluntary", "max_added_mass_kg", "max_weakness_N"});
+  ConstraintSpec c;
+  if (auto v = node.find("voluntary")) {
+    v->allow_only({"band_hz", "max_loss"});
+    VoluntaryConstraint vc;
+    if (auto b = v->find("band_hz")) vc.frequencies_hz = read_band(*b);
+    if (auto l = v->find("max_loss")) {
+      vc.max_loss = l->number();
+      if (!(vc.max_loss >= 0 && vc.max_loss < 1)) l->fail("a fraction in [0, 1)");
+    }
+    c.voluntary = vc;
+  }
+  if (auto m = node.find("max_added_mass_kg")) c.max_added_mass_kg = m->non_negative_number();
+  if (auto w = node.find("max_weakness_N")) c.max_weakness_n = w->non_negative_number();
+  return c;
+}
+
+std::vector<std::string> read_places(const Node& node, const char* key, InterventionKind kind, const LimbModel& model) {
+  const Node p = node.at(key);
+  if (p.json().is_string() && p.string() == "all")
+    return kind == InterventionKind::joint_impedance ? model.dof_names : model.muscle_names();
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Node item = p.at(i);
+    check_place(item, kind, item.string(), model);
+    out.push_back(item.string());
+  }
+  if (out.empty()) p.fail("at least one place, or \"all\"");
+  return out;
+}
+
+OptimiserSpec read_optimiser(const Node& node) {
+  node.allow_only({"library", "algorithm", "local_algorithm", "relative_tolerance", "constraint_tolerance", "max_evaluations", "verbose"});
+  OptimiserSpec o;
+  if (auto l = node.find("library")) {
+    o.library = l->string();
+    if (o.library != "nlopt" && o.library != "ipopt") l->fail("\"nlopt\" or \"ipopt\"");
+  }
+  if (auto a = node.find("algorithm")) o.algorithm = a->string();
+  if (auto a = node.find("local_algorithm")) o.local_algorithm = a->string();
+  if (auto t = node.find("relative_tolerance")) o.relative_tolerance = t->positive_number();
+  if (auto t = node.find("constraint_tolerance")) o.constraint_tolerance = t->positive_number();
+  if (auto e = node.find("max_evaluations")) {
+    const long v = e->integer();
+    if (v < 1) e->fail("a positive integer");
+    o.max_evaluations = static_cast<int>(v);
+  }
+  if (auto v = node.find("verbose")) o.verbose = v->boolean();
+  return o;
+}
+
+}  // namespace
+
+InterventionProblem load_intervention_problem(const std::string& path) {
+  const nlohmann::json doc = io_detail::read_json_file(path);
+  const Node root(doc, path, "");
+  root.expect_object();
+  root.allow_only({"format", "name", "description", "model", "postures", "objective", "constraints", "interventions", "candidates",
+                   "search", "sweep", "report_band_hz", "notes", "reference_answer"});
+  const Node format = root.at("format");
+  if (format.string() != "tremor-intervention-problem/1") format.fail("\"tremor-intervention-problem/1\"");
+  InterventionProblem p;
+  p.path = path;
+  p.name = root.at("name").string();
+  if (auto d = root.find("description")) p.description = d->string();
+  p.model_path = resolve_path(path, root.at("model").string());
+  p.model = load_model(p.model_path);
+  if (auto ps = root.find("postures")) {
+    ps->allow_only({"models", "combine"});
+    const Node models = ps->at("models");
+    for (std::size_t i = 0; i < models.size(); ++i) {
+      const Node item = models.at(i);
+      NamedModel nm;
+      const std::string mp = resolve_path(path, item.string());
+      nm.model = load_model(mp);
+      nm.label = nm.model.name;
+      if (nm.model.dof_names != p.model.dof_names || nm.model.muscle_names() != p.model.muscle_names())
+        item.fail("a model with the same DOF and muscles as " + p.model_path, "other names in " + mp);
+      p.postures.push_back(std::move(nm));
+    }
+    if (auto c = ps->find("combine")) {
+      const std::string s = c->string();
+      if (s == "mean") p.posture_combination = PostureCombination::mean;
+      else if (s == "worst") p.posture_combination = PostureCombination::worst;
+      else c->fail("\"mean\" or \"worst\"");
+    }
+  }
+  p.objective = root.find("objective") ? read_objective(root.at("objective"), p.model) : resolve(TremorObjectiveSpec{}, p.model);
+  if (auto c = root.find("constraints")) p.constraints = read_constraints(*c);
+  const bool robust = !p.postures.empty();
+  auto models_to_check = [&]() {
+    std::vector<std::pair<const LimbModel*, std::string>> out{{&p.model, p.model_path}};
+    for (const auto& nm : p.postures) out.push_back({&nm.model, nm.label});
+    return out;
+  };
+  if (auto ivs = root.find("interventions")) {
+    for (std::size_t i = 0; i < ivs->size(); ++i) {
+      const Node node = ivs->at(i);
+      const InterventionKind kind = read_kind(node);
+      Intervention iv;
+      iv.kind = kind;
+      switch (kind) {
+        case InterventionKind::joint_impedance:
+          node.allow_only({"kind", "dof", "inertia", "damping", "stiffness", "label"});
+          iv.where = node.at("dof").string();
+          check_place(node.at("dof"), kind, iv.where, p.model);
+          break;
+        case InterventionKind::point_mass:
+          node.allow_only({"kind", "mass_kg", "radius_of_gyration_m", "label"});
+          iv.where = "hand";
+          for (const auto& [m, label] : models_to_check()) check_jacobian(node, *m, label);
+          if (auto r = node.find("radius_of_gyration_m")) iv.radius_of_gyration_m = r->non_negative_number();
+          break;
+        case InterventionKind::muscle_gain:
+          node.allow_only({"kind", "muscle", "reduction", "label"});
+          iv.where = node.at("muscle").string();
+          check_place(node.at("muscle"), kind, iv.where, p.model);
+          break;
+      }
+      iv.variables = read_kind_variables(node, kind, true);
+      p.design.interventions.push_back(std::move(iv));
+    }
+  }
+  if (auto cs = root.find("candidates")) {
+    SearchSpec s;
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < cs->size(); ++i) {
+      const Node node = cs->at(i);
+      Candidate c;
+      c.kind = read_kind(node);
+      c.name = node.find("name") ? node.at("name").string() : to_string(c.kind);
+      if (!names.insert(c.name).second) node.at("name").fail("a candidate name not used before", "'" + c.name + "' again");
+      switch (c.kind) {
+        case InterventionKind::joint_impedance:
+          node.allow_only({"kind", "name", "dofs", "inertia", "damping", "stiffness"});
+          c.places = read_places(node, "dofs", c.kind, p.model);
+          break;
+        case InterventionKind::point_mass:
+          node.allow_only({"kind", "name", "mass_kg", "radius_of_gyration_m"});
+          c.places = {"hand"};
+          for (const auto& [m, label] : models_to_check()) check_jacobian(node, *m, label);
+          if (auto r = node.find("radius_of_gyration_m")) c.radius_of_gyration_m = r->non_negative_number();
+          break;
+        case InterventionKind::muscle_gain:
+          node.allow_only({"kind", "name", "muscles", "reduction", "max_muscles"});
+          c.places = read_places(node, "muscles", c.kind, p.model);
+          if (auto mm = node.find("max_muscles")) {
+            const long v = mm->integer();
+            if (v < 1 || v > static_cast<long>(c.places.size()))
+              mm->fail("an integer from 1 to the number of muscles listed (" + std::to_string(c.places.size()) + ")");
+            c.max_places = static_cast<int>(v);
+          }
+          break;
+      }
+      c.variables = read_kind_variables(node, c.kind, false);
+      s.candidates.push_back(std::move(c));
+    }
+    if (auto se = root.find("search")) {
+      se->allow_only({"max_devices", "optimiser", "multistart", "seed", "threads"});
+      if (auto md = se->find("max_devices")) {
+        const long v = md->integer();
+        if (v < 1 || v > static_cast<long>(s.candidates.size()))
+          md->fail("an integer from 1 to the number of candidates (" + std::to_string(s.candidates.size()) + ")");
+        s.max_devices = static_cast<int>(v);
+      }
+      if (auto o = se->find("optimiser")) s.optimiser = read_optimiser(*o);
+      if (auto ms = se->find("multistart")) {
+        const long v = ms->integer();
+        if (v < 1 || v > 1000) ms->fail("an integer from 1 to 1000");
+        s.multistart = static_cast<int>(v);
+      }
+      if (auto sd = se->find("seed")) {
+        const long v = sd->integer();
+        if (v < 0) sd->fail("a non-negative integer");
+        s.seed = static_cast<std::uint64_t>(v);
+      }
+      if (auto th = se->find("threads")) {
+        const long v = th->integer();
+        if (v < 1 || v > 64) th->fail("an integer from 1 to 64");
+        s.threads = static_cast<int>(v);
+      }
+    }
+    p.search = std::move(s);
+  } else if (auto se = root.find("search")) {
+    se->fail("a \"candidates\" list to go with \"search\"", "no candidates");
+  }
+  if (auto sw = root.find("sweep")) {
+    sw->allow_only({"scales", "reference_mass_kg", "radius_of_gyration_m", "band_hz", "hand_mass"});
+    if (auto sc = sw->find("scales")) {
+      p.sweep.scales.clear();
+      for (std::size_t i = 0; i < sc->size(); ++i) p.sweep.scales.push_back(sc->at(i).positive_number());
+      if (p.sweep.scales.empty()) sc->fail("at least one scale");
+    }
+    if (auto m = sw->find("reference_mass_kg")) p.sweep.reference_mass_kg = m->positive_number();
+    if (auto r = sw->find("radius_of_gyration_m")) p.sweep.radius_of_gyration_m = r->non_negative_number();
+    if (auto b = sw->find("band_hz")) p.sweep.frequencies_hz = read_band(*b);
+    if (auto h = sw->find("hand_mass")) p.sweep.include_hand_mass = h->boolean();
+  }
+  p.report_frequencies_hz = root.find("report_band_hz") ? read_band(root.at("report_band_hz")) : frequency_grid(4.0, 12.0, 0.25);
+  (void)robust;
+  return p;
+}
+
+}  // namespace tremor

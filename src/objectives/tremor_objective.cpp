@@ -1,0 +1,351 @@
+#include "tremor/objectives/tremor_objective.hpp"
+
+#include "tremor/response/frequency_response.hpp"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace tremor {
+
+PhaseAssumption parse_phase_assumption(const std::string& name) {
+  if (name == "sum") return PhaseAssumption::sum;
+  if (name == "rms") return PhaseAssumption::rms;
+  if (name == "given") return PhaseAssumption::given;
+  throw std::invalid_argument("unknown phase assumption '" + name + "' (expected sum, rms or given)");
+}
+
+std::string to_string(PhaseAssumption p) {
+  switch (p) {
+    case PhaseAssumption::sum: return "sum";
+    case PhaseAssumption::rms: return "rms";
+    case PhaseAssumption::given: return "given";
+  }
+  return "?";
+}
+
+FrequencyAggregation parse_frequency_aggregation(const std::string& name) {
+  if (name == "single") return FrequencyAggregation::single;
+  if (name == "mean") return FrequencyAggregation::mean;
+  if (name == "weighted") return FrequencyAggregation::weighted;
+  if (name == "max") return FrequencyAggregation::max;
+  if (name == "smooth_max") return FrequencyAggregation::smooth_max;
+  throw std::invalid_argument("unknown frequency aggregation '" + name + "' (expected single, mean, weighted, max or smooth_max)");
+}
+
+std::string to_string(FrequencyAggregation a) {
+  switch (a) {
+    case FrequencyAggregation::single: return "single";
+    case FrequencyAggregation::mean: return "mean";
+    case FrequencyAggregation::weighted: return "weighted";
+    case FrequencyAggregation::max: return "max";
+    case FrequencyAggregation::smooth_max: return "smooth_max";
+  }
+  return "?";
+}
+
+TremorObjectiveSpec resolve(const TremorObjectiveSpec& in, const LimbModel& model) {
+  TremorObjectiveSpec s = in;
+  const Eigen::Index m = model.muscle_count();
+  if (s.input_amplitude.size() == 0) s.input_amplitude = Eigen::VectorXd::Ones(m);
+  if (s.input_amplitude.size() != m)
+    throw std::invalid_argument("input amplitudes: expected " + std::to_string(m) + ", got " + std::to_string(s.input_amplitude.size()));
+  if (s.phases == PhaseAssumption::given) {
+    if (s.input_phase_rad.size() == 0) s.input_phase_rad = Eigen::VectorXd::Zero(m);
+    if (s.input_phase_rad.size() != m)
+      throw std::invalid_argument("input phases: expected " + std::to_string(m) + ", got " + std::to_string(s.input_phase_rad.size()));
+  }
+  if (s.hand_output) {
+    if (!model.hand_jacobian) throw std::invalid_argument("hand output needs a model with a hand Jacobian ('" + model.name + "' has none)");
+    s.output_names = {"hand_x", "hand_y", "hand_z"};
+    if (s.output_weights.size() == 0) s.output_weights = Eigen::VectorXd::Ones(3);
+  } else {
+    s.output_names = model.dof_names;
+    if (s.output_weights.size() == 0) {
+      s.output_weights = Eigen::VectorXd::Zero(model.dof_count());
+      for (const char* d : {"FPS", "WFE", "WRUD"})
+        for (Eigen::Index i = 0; i < model.dof_count(); ++i)
+          if (model.dof_names[static_cast<std::size_t>(i)] == d) s.output_weights(i) = 1.0;
+      if (s.output_weights.sum() == 0) s.output_weights.setOnes();
+    }
+  }
+  if (s.output_weights.size() != static_cast<Eigen::Index>(s.output_names.size()))
+    throw std::invalid_argument("output weights: expected " + std::to_string(s.output_names.size()) + ", got " +
+                                std::to_string(s.output_weights.size()));
+  if (s.frequencies_hz.empty()) throw std::invalid_argument("the objective needs at least one frequency");
+  if (s.aggregation == FrequencyAggregation::single && s.frequencies_hz.size() != 1)
+    throw std::invalid_argument("a single-frequency objective needs exactly one frequency");
+  if (s.aggregation == FrequencyAggregation::weighted && s.frequency_weights.size() != s.frequencies_hz.size())
+    throw std::invalid_argument("weighted objective: expected one weight per frequency");
+  if (s.smooth_max_power < 1) throw std::invalid_argument("smooth_max power must be at least 1");
+  return s;
+}
+
+namespace {
+
+Eigen::MatrixXd output_map_of(const LimbModel& model, const TremorObjectiveSpec& s) {
+  if (s.hand_output) return 1000.0 * model.hand_jacobian->topRows(3);  // m -> mm
+  return Eigen::MatrixXd::Identity(model.dof_count(), model.dof_count());
+}
+
+// Everything about one frequency that the objective and its gradient need.
+struct FrequencyTerms {
+  Eigen::PartialPivLU<Eigen::MatrixXcd> lu;
+  Eigen::MatrixXcd unit;    // F = Z^-1 M diag(g1): response per newton of peak force (n x m)
+  Eigen::MatrixXcd g;       // G = F diag(C)
+  Eigen::VectorXd tremor;   // T_r
+  Eigen::MatrixXcd weight;  // W^Y (outputs x m): dJ = Re sum W^Y o dY
+};
+
+void evaluate_frequency(const LimbModel& model, const TremorObjectiveSpec& s, const Eigen::MatrixXd& p, double f, bool weights,
+                        FrequencyTerms& t) {
+  const double w = angular_frequency(f);
+  const Eigen::Index n = model.dof_count(), m = model.muscle_count();
+  Eigen::MatrixXcd z(n, n);
+  z.real() = model.stiffness - w * w * model.inertia;
+  z.imag() = w * model.damping;
+  t.lu.compute(z);
+  Eigen::VectorXcd g1(m);
+  Eigen::VectorXd c(m);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const Muscle& mu = model.muscles[static_cast<std::size_t>(k)];
+    g1(k) = 1.0 / (Complex(1.0, w * mu.t1_s) * Complex(1.0, w * mu.t2_s));
+    c(k) = mu.peak_force_n;
+  }
+  t.unit = t.lu.solve(model.moment_arm_m.cast<Complex>()) * g1.asDiagonal();
+  t.g = t.unit * c.asDiagonal();
+  const Eigen::MatrixXcd y = p.cast<Complex>() * t.g;
+  const Eigen::Index r = y.rows();
+  const Eigen::VectorXd& a = s.input_amplitude;
+  t.tremor.resize(r);
+  if (weights) t.weight.setZero(r, m);
+  for (Eigen::Index i = 0; i < r; ++i) {
+    switch (s.phases) {
+      case PhaseAssumption::sum: {
+        double sum = 0;
+        for (Eigen::Index k = 0; k < m; ++k) {
+          const double mag = std::abs(y(i, k));
+          sum += a(k) * mag;
+          if (weights && mag > 0) t.weight(i, k) = s.output_weights(i) * a(k) * std::conj(y(i, k)) / mag;
+        }
+        t.tremor(i) = sum;
+        break;
+      }
+      case PhaseAssumption::rms: {
+        double sq = 0;
+        for (Eigen::Index k = 0; k < m; ++k) sq += a(k) * a(k) * std::norm(y(i, k));
+        const double root = std::sqrt(sq);
+        t.tremor(i) = root;
+        if (weights && root > 0)
+          for (Eigen::Index k = 0; k < m; ++k) t.weight(i, k) = s.output_weights(i) * a(k) * a(k) * std::conj(y(i, k)) / root;
+        break;
+      }
+      case PhaseAssumption::given: {
+        Complex total = 0;
+        for (Eigen::Index k = 0; k < m; ++k) total += y(i, k) * a(k) * std::polar(1.0, s.input_phase_rad(k));
+        const double mag = std::abs(total);
+        t.tremor(i) = mag;
+        if (weights && mag > 0)
+          for (Eigen::Index k = 0; k < m; ++k)
+            t.weight(i, k) = s.output_weights(i) * std::conj(total) / mag * a(k) * std::polar(1.0, s.input_phase_rad(k));
+        break;
+      }
+    }
+  }
+}
+
+// dZ/dx_j at angular frequency w.
+Eigen::MatrixXcd dz_of(const ModelDirection& d, double w) {
+  Eigen::MatrixXcd dz(d.inertia.rows(), d.inertia.cols());
+  dz.real() = d.stiffness - w * w * d.inertia;
+  dz.imag() = w * d.damping;
+  return dz;
+}
+
+bool touches_impedance(const ModelDirection& d) {
+  return d.inertia.squaredNorm() + d.damping.squaredNorm() + d.stiffness.squaredNorm() > 0;
+}
+
+}  // namespace
+
+Eigen::MatrixXd tremor_per_output(const LimbModel& model, const TremorObjectiveSpec& spec, const std::vector<double>& freqs) {
+  const Eigen::MatrixXd p = output_map_of(model, spec);
+  Eigen::MatrixXd out(p.rows(), static_cast<Eigen::Index>(freqs.size()));
+  FrequencyTerms t;
+  for (std::size_t f = 0; f < freqs.size(); ++f) {
+    evaluate_frequency(model, spec, p, freqs[f], false, t);
+    out.col(static_cast<Eigen::Index>(f)) = t.tremor;
+  }
+  return out;
+}
+
+double aggregate_frequencies(const TremorObjectiveSpec& s, const Eigen::VectorXd& jf, const Eigen::MatrixXd* djf, Eigen::VectorXd* grad) {
+  const Eigen::Index nf = jf.size();
+  Eigen::VectorXd q = Eigen::VectorXd::Constant(nf, 1.0 / static_cast<double>(nf));
+  if (!s.frequency_weights.empty() && (s.aggregation == FrequencyAggregation::weighted || s.aggregation == FrequencyAggregation::smooth_max)) {
+    q = Eigen::Map<const Eigen::VectorXd>(s.frequency_weights.data(), nf);
+    q /= q.sum();
+  }
+  switch (s.aggregation) {
+    case FrequencyAggregation::single:
+    case FrequencyAggregation::mean:
+    case FrequencyAggregation::weighted: {
+      if (grad && djf) *grad = *djf * q;
+      return q.dot(jf);
+    }
+    case FrequencyAggregation::max: {
+      Eigen::Index best = 0;
+      const double v = jf.maxCoeff(&best);
+      if (grad && djf) *grad = djf->col(best);
+      return v;
+    }
+    case FrequencyAggregation::smooth_max: {
+      const double pw = s.smooth_max_power;
+      const double scale = jf.maxCoeff();  // factor out for range safety
+      if (scale <= 0) {
+        if (grad && djf) *grad = *djf * q;
+        return 0.0;
+      }
+      const Eigen::ArrayXd r = jf.array() / scale;
+      const double mean_p = (q.array() * r.pow(pw)).sum();
+      const double value = scale * std::pow(mean_p, 1.0 / pw);
+      if (grad && djf) {
+        // dJ = (mean_p)^(1/p - 1) sum_f q_f r_f^(p-1) dJ_f
+        const Eigen::VectorXd coef = (q.array() * r.pow(pw - 1.0)).matrix() * std::pow(mean_p, 1.0 / pw - 1.0);
+        *grad = *djf * coef;
+      }
+      return value;
+    }
+  }
+  return 0.0;
+}
+
+DesignEvaluator::DesignEvaluator(DesignMap map, TremorObjectiveSpec spec, ConstraintSpec constraints)
+    : map_(std::move(map)), spec_(resolve(spec, map_.base())), constraints_(std::move(constraints)) {
+  output_map_ = output_map_of(map_.base(), spec_);
+  if (constraints_.voluntary) {
+    const auto& vf = constraints_.voluntary->frequencies_hz;
+    if (!(constraints_.voluntary->max_loss >= 0 && constraints_.voluntary->max_loss < 1))
+      throw std::invalid_argument("voluntary max_loss must lie in [0, 1)");
+    const LimbModel& b = map_.base();
+    base_voluntary_.resize(b.dof_count(), static_cast<Eigen::Index>(vf.size()));
+    for (std::size_t f = 0; f < vf.size(); ++f) {
+      const Eigen::MatrixXcd g3 = transfer_matrix(b, vf[f], Submodel::impedance);
+      base_voluntary_.col(static_cast<Eigen::Index>(f)) = g3.diagonal().cwiseAbs();
+    }
+  }
+}
+
+Eigen::VectorXd DesignEvaluator::objective_per_frequency(const Eigen::VectorXd& x, Eigen::MatrixXd* gradient) const {
+  const LimbModel model = map_.apply_checked(x);
+  const auto nf = static_cast<Eigen::Index>(spec_.frequencies_hz.size());
+  const Eigen::Index nx = map_.size();
+  Eigen::VectorXd jf(nf);
+  if (gradient) gradient->setZero(nx, nf);
+  FrequencyTerms t;
+  for (Eigen::Index f = 0; f < nf; ++f) {
+    const double hz = spec_.frequencies_hz[static_cast<std::size_t>(f)];
+    evaluate_frequency(model, spec_, output_map_, hz, gradient != nullptr, t);
+    jf(f) = spec_.output_weights.dot(t.tremor);
+    if (!gradient) continue;
+    const double w = angular_frequency(hz);
+    const Eigen::MatrixXcd wg = output_map_.transpose().cast<Complex>() * t.weight;  // W (n x m): dJ = Re sum W o dG
+    // Adjoint: dJ = -Re sum(dZ o S^T), S = G Lambda^T, Lambda = Z^-T W = Z^-1 W (Z symmetric).
+    Eigen::MatrixXcd s;
+    bool have_s = false;
+    for (Eigen::Index j = 0; j < nx; ++j) {
+      const ModelDirection& d = map_.direction(j);
+      double dj = 0;
+      if (touches_impedance(d)) {
+        if (!have_s) {
+          const Eigen::MatrixXcd lambda = t.lu.solve(wg);
+          s = t.g * lambda.transpose();
+          have_s = true;
+        }
+        if (d.dof >= 0) {
+          const Complex dz(d.stiffness(d.dof, d.dof) - w * w * d.inertia(d.dof, d.dof), w * d.damping(d.dof, d.dof));
+          dj -= (dz * s(d.dof, d.dof)).real();
+        } else {
+          dj -= (dz_of(d, w).array() * s.transpose().array()).sum().real();
+        }
+      }
+      for (Eigen::Index k = 0; k < d.peak_force.size(); ++k)
+        if (d.peak_force(k) != 0.0) dj += d.peak_force(k) * (wg.col(k).array() * t.unit.col(k).array()).sum().real();
+      (*gradient)(j, f) = dj;
+    }
+  }
+  return jf;
+}
+
+double DesignEvaluator::objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const {
+  Eigen::MatrixXd djf;
+  const Eigen::VectorXd jf = objective_per_frequency(x, gradient ? &djf : nullptr);
+  return aggregate_frequencies(spec_, jf, gradient ? &djf : nullptr, gradient);
+}
+
+Eigen::Index DesignEvaluator::constraint_count() const {
+  Eigen::Index c = 0;
+  if (constraints_.voluntary) c += base_voluntary_.size();
+  if (constraints_.max_added_mass_kg) ++c;
+  if (constraints_.max_weakness_n) ++c;
+  return c;
+}
+
+ConstraintValues DesignEvaluator::constraints(const Eigen::VectorXd& x, bool with_jacobian) const {
+  ConstraintValues out;
+  const Eigen::Index nc = constraint_count(), nx = map_.size();
+  out.values.resize(nc);
+  if (with_jacobian) out.jacobian.setZero(nc, nx);
+  Eigen::Index row = 0;
+  if (constraints_.voluntary) {
+    const LimbModel model = map_.apply_checked(x);
+    const auto& vf = constraints_.voluntary->frequencies_hz;
+    const double keep = 1.0 - constraints_.voluntary->max_loss;
+    const Eigen::Index n = model.dof_count();
+    for (std::size_t f = 0; f < vf.size(); ++f) {
+      const double w = angular_frequency(vf[f]);
+      const Eigen::MatrixXcd g3 = transfer_matrix(model, vf[f], Submodel::impedance);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const Complex gii = g3(i, i);
+        const double mag = std::abs(gii);
+        out.names.push_back("voluntary " + model.dof_names[static_cast<std::size_t>(i)] + " at " + std::to_string(vf[f]).substr(0, 4) + " Hz");
+        out.values(row) = keep * base_voluntary_(i, static_cast<Eigen::Index>(f)) - mag;
+        if (with_jacobian && mag > 0) {
+          for (Eigen::Index j = 0; j < nx; ++j) {
+            const ModelDirection& d = map_.direction(j);
+            if (!touches_impedance(d)) continue;
+            // dG3 = -G3 dZ G3, so dG3_ii = -g_i^T dZ g_i with g_i the i-th column (G3 symmetric).
+            Complex dgii;
+            if (d.dof >= 0) {
+              const Complex dz(d.stiffness(d.dof, d.dof) - w * w * d.inertia(d.dof, d.dof), w * d.damping(d.dof, d.dof));
+              dgii = -dz * g3(d.dof, i) * g3(d.dof, i);
+            } else {
+              dgii = -(g3.col(i).transpose() * dz_of(d, w) * g3.col(i))(0, 0);
+            }
+            out.jacobian(row, j) = -(std::conj(gii) * dgii).real() / mag;
+          }
+        }
+        ++row;
+      }
+    }
+  }
+  if (constraints_.max_added_mass_kg) {
+    Eigen::VectorXd g;
+    out.names.push_back("added mass");
+    out.values(row) = map_.added_mass_kg(x, &g) - *constraints_.max_added_mass_kg;
+    if (with_jacobian) out.jacobian.row(row) = g.transpose();
+    ++row;
+  }
+  if (constraints_.max_weakness_n) {
+    Eigen::VectorXd g;
+    out.names.push_back("weakness");
+    out.values(row) = map_.weakness_n(x, &g) - *constraints_.max_weakness_n;
+    if (with_jacobian) out.jacobian.row(row) = g.transpose();
+    ++row;
+  }
+  return out;
+}
+
+}  // namespace tremor
