@@ -5,7 +5,7 @@ include(Catch)
 
 file(GLOB TREMOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(tremor_tests main.cpp test_support.cpp ${TREMOR_TEST_SOURCES})
-target_link_libraries(tremor_tests PRIVATE tremor_core Catch2::Catch2)
+target_link_libraries(tremor_tests PRIVATE tremor_core Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_include_directories(tremor_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tremor_tests PRIVATE
   TREMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -45,3 +45,104 @@ TEST_CASE("direct solve, state space and modal sum agree to 1e-9 on every shippe
     }
   }
 }
+
+TEST_CASE("impedance block alone equals the explicit 2x2 inverse of K - w^2 I + j w D", "[response]") {
+  LimbModel m = test::two_dof_model(0.004);
+  m.damping << 0.3, 0.02, 0.02, 0.05;  // coupling in all three matrices
+  m.stiffness << 6.0, -0.4, -0.4, 1.5;
+  for (double f : {0.0, 0.9, 2.0, 8.0, 30.0}) {
+    const double w = angular_frequency(f);
+    const Complex jw(0, w);
+    const Complex a = m.stiffness(0, 0) - w * w * m.inertia(0, 0) + jw * m.damping(0, 0);
+    const Complex b = m.stiffness(0, 1) - w * w * m.inertia(0, 1) + jw * m.damping(0, 1);
+    const Complex d = m.stiffness(1, 1) - w * w * m.inertia(1, 1) + jw * m.damping(1, 1);
+    const Complex det = a * d - b * b;
+    Eigen::MatrixXcd expected(2, 2);
+    expected << d / det, -b / det, -b / det, a / det;
+    INFO(f << " Hz");
+    const Eigen::MatrixXcd g3 = transfer_matrix(m, f, Submodel::impedance);
+    CHECK(test::max_relative_difference(g3, expected, 1e-14 * expected.cwiseAbs().maxCoeff()) < 1e-13);
+    // The chain: force = G3 M, full = G3 M diag(G1), geometry = M, excitation = diag(G1).
+    Eigen::VectorXcd g1(3);
+    for (int k = 0; k < 3; ++k) {
+      const Muscle& mu = m.muscles[static_cast<std::size_t>(k)];
+      g1(k) = mu.peak_force_n / ((1.0 + jw * mu.t1_s) * (1.0 + jw * mu.t2_s));
+    }
+    const Eigen::MatrixXcd force = expected * m.moment_arm_m.cast<Complex>();
+    CHECK(test::max_relative_difference(transfer_matrix(m, f, Submodel::force), force, 1e-14 * force.cwiseAbs().maxCoeff()) < 1e-13);
+    const Eigen::MatrixXcd full = force * g1.asDiagonal();
+    CHECK(test::max_relative_difference(transfer_matrix(m, f), full, 1e-14 * full.cwiseAbs().maxCoeff()) < 1e-13);
+    CHECK(transfer_matrix(m, f, Submodel::geometry) == m.moment_arm_m.cast<Complex>());
+    const Eigen::MatrixXcd exc = transfer_matrix(m, f, Submodel::excitation);
+    CHECK(exc.rows() == 3);
+    CHECK(test::max_relative_difference(exc, Eigen::MatrixXcd(g1.asDiagonal()), 1e-300) < 1e-15);
+    CHECK(test::max_relative_difference(excitation_gains(m, w), g1) < 1e-15);
+  }
+}
+
+TEST_CASE("sweep and ResponseWorkspace agree with transfer_matrix; names of each submodel", "[response]") {
+  const LimbModel m = test::two_dof_model();
+  const std::vector<double> grid{0.5, 3.0, 9.0};
+  for (Submodel s : {Submodel::full, Submodel::excitation, Submodel::geometry, Submodel::impedance, Submodel::force}) {
+    const FrequencySweep sw = sweep(m, grid, s);
+    CHECK(sw.submodel == s);
+    CHECK(parse_submodel(to_string(s)) == s);
+    REQUIRE(sw.values.size() == 3);
+    for (std::size_t f = 0; f < grid.size(); ++f) {
+      const Eigen::MatrixXcd one = transfer_matrix(m, grid[f], s);
+      CHECK(test::max_relative_difference(sw.values[f], one, 1e-14 * one.cwiseAbs().maxCoeff()) < 1e-13);
+    }
+  }
+  CHECK(output_names(m, Submodel::full) == m.dof_names);
+  CHECK(input_names(m, Submodel::full) == m.muscle_names());
+  CHECK(output_names(m, Submodel::excitation) == m.muscle_names());
+  CHECK(input_names(m, Submodel::impedance) == m.dof_names);
+  CHECK(input_names(m, Submodel::force) == m.muscle_names());
+  CHECK(test::message_of<std::invalid_argument>([] { (void)parse_submodel("muscle"); }) ==
+        "unknown submodel 'muscle' (expected full, excitation, geometry, impedance or force)");
+  // After an evaluation the workspace offers the factorisation of Z(w).
+  ResponseWorkspace ws(m);
+  Eigen::MatrixXcd out;
+  const double w = angular_frequency(4.0);
+  ws.full(m, w, out);
+  const Eigen::MatrixXcd g = transfer_matrix(m, 4.0);
+  CHECK(test::max_relative_difference(out, g, 1e-14 * g.cwiseAbs().maxCoeff()) < 1e-13);
+  const Eigen::MatrixXcd z = dynamic_stiffness(m, w);
+  CHECK((ws.lu().solve(z) - Eigen::MatrixXcd::Identity(2, 2)).cwiseAbs().maxCoeff() < 1e-14);
+  CHECK(test::max_relative_difference(ws.last_excitation_gains(), excitation_gains(m, w)) < 1e-15);
+}
+
+TEST_CASE("unwrapped phase of the 1-DOF model follows its continuous closed form to -360 degrees", "[response]") {
+  // arg G = -atan(w t1) - atan(w t2) - atan2(d w, k - i w^2): continuous, from 0 to -360 degrees.
+  const double i = 0.01, d = 0.05, k = 2.0, t1 = 0.03, t2 = 0.04;
+  const LimbModel m = test::one_dof_model(i, d, k, 0.02, 100.0, t1, t2);
+  const std::vector<double> grid = frequency_grid(0.0, 200.0, 0.25);
+  const MagnitudePhase mp = magnitude_phase(sweep(m, grid));
+  const double deg = 180.0 / 3.14159265358979323846;
+  double worst = 0;
+  for (std::size_t f = 0; f < grid.size(); ++f) {
+    const double w = angular_frequency(grid[f]);
+    const double expected = -(std::atan(w * t1) + std::atan(w * t2) + std::atan2(d * w, k - i * w * w)) * deg;
+    worst = std::max(worst, std::abs(mp.phase_deg[f](0, 0) - expected));
+    CHECK(mp.magnitude[f](0, 0) == Approx(std::abs(transfer_matrix(m, grid[f])(0, 0))).epsilon(1e-15));
+  }
+  CHECK(worst < 1e-10);
+  CHECK(mp.phase_deg.back()(0, 0) < -340.0);
+}
+
+TEST_CASE("frequency_grid includes its end within step/1000 and refuses bad bands", "[response]") {
+  const auto g = frequency_grid(4.0, 12.0, 0.5);
+  REQUIRE(g.size() == 17);
+  CHECK(g.front() == 4.0);
+  CHECK(g.back() == 12.0);
+  CHECK(frequency_grid(0.0, 1.0, 0.1).size() == 11);        // 1.0 / 0.1 rounds below 10
+  CHECK(frequency_grid(0.0, 1.0 - 1e-6, 0.1).size() == 11); // within step / 1000 of 1.0
+  CHECK(frequency_grid(0.0, 1.0 - 1e-3, 0.1).size() == 10);
+  CHECK(frequency_grid(3.0, 3.0, 0.5) == std::vector<double>{3.0});
+  CHECK(test::message_of<std::invalid_argument>([] { (void)frequency_grid(5.0, 4.0, 0.5); }) ==
+        "a frequency band needs 0 <= low <= high");
+  CHECK(test::message_of<std::invalid_argument>([] { (void)frequency_grid(-1.0, 4.0, 0.5); }) ==
+        "a frequency band needs 0 <= low <= high");
+  CHECK(test::message_of<std::invalid_argument>([] { (void)frequency_grid(1.0, 4.0, 0.0); }) ==
+        "a frequency step must be positive");
+}

@@ -18,8 +18,8 @@ std::string refusal(const LimbModel& model, const ValidationOptions& options = {
   return test::message_of<ModelError>([&] { validate(model, options); });
 }
 
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double not_a_number = std::numeric_limits<double>::quiet_NaN();
+constexpr double infinity = std::numeric_limits<double>::infinity();
 
 // Smallest over largest-magnitude eigenvalue of a symmetric 2x2 [[a, b], [b, d]], in closed form.
 double relative_min_eigenvalue_2x2(double a, double b, double d) {
@@ -69,16 +69,16 @@ TEST_CASE("validate: time constants must be positive and finite, peak forces non
   m.muscles[0].t1_s = -0.03;
   CHECK(refusal(m) == "/muscles/0/t1_s: expected a positive time constant (s), found -0.03");
   m = test::two_dof_model();
-  m.muscles[0].t2_s = nan;
+  m.muscles[0].t2_s = not_a_number;
   CHECK(refusal(m) == "/muscles/0/t2_s: expected a positive time constant (s), found nan");
   m = test::two_dof_model();
-  m.muscles[2].t2_s = inf;
+  m.muscles[2].t2_s = infinity;
   CHECK(refusal(m) == "/muscles/2/t2_s: expected a positive time constant (s), found inf");
   m = test::two_dof_model();
   m.muscles[2].peak_force_n = -150.0;
   CHECK(refusal(m) == "/muscles/2/peak_force_N: expected a non-negative peak force (N), found -150");
   m = test::two_dof_model();
-  m.muscles[1].peak_force_n = nan;
+  m.muscles[1].peak_force_n = not_a_number;
   CHECK(refusal(m) == "/muscles/1/peak_force_N: expected a non-negative peak force (N), found nan");
 }
 
@@ -108,20 +108,20 @@ TEST_CASE("validate: matrix sizes", "[model][validation]") {
 
 TEST_CASE("validate: non-finite entries are named by their pointer", "[model][validation]") {
   LimbModel m = test::two_dof_model();
-  m.moment_arm_m(1, 2) = nan;
+  m.moment_arm_m(1, 2) = not_a_number;
   CHECK(refusal(m) == "/moment_arm_m/1/2: expected a finite number, found nan");
   m = test::two_dof_model();
-  m.inertia(1, 0) = nan;
+  m.inertia(1, 0) = not_a_number;
   CHECK(refusal(m) == "/inertia_kg_m2/1/0: expected a finite number, found nan");
   m = test::two_dof_model();
-  m.damping(0, 1) = m.damping(1, 0) = inf;
+  m.damping(0, 1) = m.damping(1, 0) = infinity;
   CHECK(refusal(m) == "/damping_N_m_s_per_rad/0/1: expected a finite number, found inf");
   m = test::two_dof_model();
-  m.stiffness(1, 1) = -inf;
+  m.stiffness(1, 1) = -infinity;
   CHECK(refusal(m) == "/stiffness_N_m_per_rad/1/1: expected a finite number, found -inf");
   m = test::two_dof_model();
   m.hand_jacobian = Eigen::MatrixXd::Zero(6, 2);
-  (*m.hand_jacobian)(3, 1) = nan;
+  (*m.hand_jacobian)(3, 1) = not_a_number;
   CHECK(refusal(m) == "/hand_jacobian/3/1: expected a finite number, found nan");
 }
 
@@ -208,7 +208,7 @@ TEST_CASE("validate: the impedance must be asymptotically stable (K = 0 and D = 
 
 TEST_CASE("validate reports the first failure in the documented order", "[model][validation]") {
   LimbModel m = test::two_dof_model();
-  m.moment_arm_m(0, 0) = nan;   // geometry is checked before the impedance matrices
+  m.moment_arm_m(0, 0) = not_a_number;   // geometry is checked before the impedance matrices
   m.inertia(0, 1) = 1.0;        // asymmetric
   m.stiffness.setZero();        // unstable
   CHECK(refusal(m) == "/moment_arm_m/0/0: expected a finite number, found nan");

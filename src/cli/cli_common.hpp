@@ -29,6 +29,9 @@ Command add_impulse(CLI::App& app);
 Command add_simulate(CLI::App& app);
 Command add_derive_jacobian(CLI::App& app);
 Command add_analyse(CLI::App& app);
+Command add_evaluate(CLI::App& app);
+Command add_sweep(CLI::App& app);
+Command add_optimise(CLI::App& app);
 
 /// Parses "LO:HI:STEP" (Hz) into a grid; throws UsageError.
 std::vector<double> parse_band(const std::string& text);

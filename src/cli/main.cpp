@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("tremor 0.1.0"));
   std::vector<Command> commands{add_response(app), add_modes(app), add_impulse(app), add_simulate(app), add_derive_jacobian(app),
-                                add_analyse(app)};
+                                add_analyse(app), add_evaluate(app), add_sweep(app), add_optimise(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 #include "json_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -43,15 +44,27 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
     for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
       if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
     }
+    // Keep nlohmann's explanation after "parse error at line L, column C: " (the first ": ";
+    // the explanation itself may contain more, as in "last read: 'tru'").
     std::string what = e.what();
-    const auto colon = what.rfind(": ");
+    const auto colon = what.find(": ");
     throw InputError(source, "", "valid JSON",
                      "a syntax error at line " + std::to_string(line) + ", column " + std::to_string(col) +
                          (colon == std::string::npos ? "" : " (" + what.substr(colon + 2) + ")"));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number literal beyond the range of double (1e400) is reported as out_of_range, not as a
+    // parse error, and carries no position.
+    std::string what = e.what();
+    const auto bracket = what.find("] ");
+    throw InputError(source, "", "valid JSON",
+                     "a number that overflows a double (" + (bracket == std::string::npos ? what : what.substr(bracket + 2)) + ")");
   }
 }
 
 nlohmann::json read_json_file(const std::string& path) {
+  // A directory opens as an empty stream on Linux; say what it is rather than "empty JSON".
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "a readable file", "a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "a readable file", "none could be opened");
   std::ostringstream text;

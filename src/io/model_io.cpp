@@ -2,6 +2,7 @@
 
 #include "json_reader.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -65,6 +66,9 @@ LimbModel parse_model(const std::string& text, const std::string& source) {
 }
 
 LimbModel load_model(const std::string& path) {
+  // A directory opens as an empty stream on Linux; say what it is rather than "empty JSON".
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "a readable model file", "a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "a readable model file", "none could be opened");
   std::ostringstream text;

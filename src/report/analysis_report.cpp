@@ -1,9 +1,385 @@
+// report.md of `tremor analyse`: the title, what the problem asked, how to read the report, a table
+// of contents, one section per analysis that was run (sections in analysis_sections_*.cpp), and
+// the list of files; beside it analysis.json, the CSV behind every figure, the gnuplot scripts
+// and (unless disabled) the figures as SVG and PNG.
 #include "tremor/report/analysis_report.hpp"
+
+#include "analysis_report_detail.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cctype>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
 
 namespace tremor {
 
-void write_analysis_report(const StudyResult& result, const ResultsFolder& folder, const AnalysisReportOptions&) {
+namespace report_detail {
+
+// ---- context ---------------------------------------------------------------------------------
+
+std::string Context::pair(std::size_t input, std::size_t dof) const { return r.inputs[input] + "→" + r.dofs[dof]; }
+
+std::size_t Context::input_index(const std::string& name) const {
+  const auto it = std::find(r.inputs.begin(), r.inputs.end(), name);
+  return it == r.inputs.end() ? std::string::npos : static_cast<std::size_t>(it - r.inputs.begin());
+}
+
+std::size_t Context::dof_index(const std::string& name) const {
+  const auto it = std::find(r.dofs.begin(), r.dofs.end(), name);
+  return it == r.dofs.end() ? std::string::npos : static_cast<std::size_t>(it - r.dofs.begin());
+}
+
+std::vector<std::size_t> Context::distal() const {
+  std::vector<std::size_t> out;
+  for (const auto& d : r.options.distal_dofs)
+    if (const std::size_t i = dof_index(d); i != std::string::npos) out.push_back(i);
+  return out;
+}
+
+Context make_context(const StudyResult& r) {
+  Context c{r, false, 0, 0, {}, {}, {}, {}, {}, {}, {}};
+  c.torque = r.options.input == Submodel::impedance;
+  c.n = r.dofs.size();
+  c.p = r.inputs.size();
+  c.input_word = c.torque ? "torque input" : "muscle";
+  c.inputs_word = c.torque ? "torque inputs" : "muscles";
+  c.input_unit = c.torque ? "N m" : "a.u.";
+  c.mag_unit = c.torque ? "mrad/(N m)" : "mrad/a.u.";
+  c.mag_unit_si = c.torque ? "rad/(N m)" : "rad/a.u.";
+  c.dof_colours = palette_colours(Palette::okabe_ito, c.n);
+  // Torque inputs are DOF: they keep the DOF colours.
+  c.input_colours = c.torque ? c.dof_colours : palette_colours(c.p <= 7 ? Palette::okabe_ito : Palette::twenty, c.p);
+  return c;
+}
+
+// ---- text --------------------------------------------------------------------------------------
+
+std::string sig(double v, int digits) {
+  if (std::isnan(v)) return "–";
+  if (std::isinf(v)) return v > 0 ? "∞" : "−∞";
+  if (v == 0) return "0";
+  char buf[64];
+  const double a = std::fabs(v);
+  if (a >= 1e-3 && a < 1e6) {
+    const int e = static_cast<int>(std::floor(std::log10(a)));
+    const int decimals = std::max(0, digits - 1 - e);
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    // Rounding may carry into a new digit (9.996 -> "10.00"): drop the extra decimal.
+    std::string s = buf;
+    const double shown = std::fabs(std::strtod(buf, nullptr));
+    if (decimals > 0 && shown >= std::pow(10.0, e + 1)) {
+      std::snprintf(buf, sizeof buf, "%.*f", decimals - 1, v);
+      s = buf;
+    }
+    return s;
+  }
+  std::snprintf(buf, sizeof buf, "%.*e", std::max(0, digits - 1), v);
+  return buf;
+}
+
+std::string plain(double v) {
+  if (!std::isfinite(v)) return sig(v);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+std::string fixed(double v, int decimals) {
+  if (std::isnan(v)) return "–";
+  if (std::isinf(v)) return v > 0 ? "∞" : "−∞";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string percent(double fraction, int decimals) {
+  if (!std::isfinite(fraction)) return "–";
+  return fixed(100.0 * fraction, decimals) + "%";
+}
+
+std::string join(const std::vector<std::string>& items, const std::string& sep) {
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i) s += (i ? sep : "") + items[i];
+  return s;
+}
+
+std::string join_and(const std::vector<std::string>& items) {
+  if (items.empty()) return "";
+  if (items.size() == 1) return items[0];
+  std::vector<std::string> head(items.begin(), items.end() - 1);
+  return join(head) + " and " + items.back();
+}
+
+std::string md_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
+  auto cell = [](const std::string& s) {
+    std::string out;
+    for (char ch : s) {
+      if (ch == '|') out += "\\|";
+      else if (ch == '\n') out += ' ';
+      else out += ch;
+    }
+    return out;
+  };
+  // Columns of numbers are right-aligned, text columns (and the first) left-aligned.
+  auto numeric = [](std::string v) {
+    for (const char* strip : {"**", "–", "−", "∞", "%", "°", "> ", " "})
+      for (std::size_t pos; (pos = v.find(strip)) != std::string::npos;) v.erase(pos, std::strlen(strip));
+    return v.find_first_not_of("0123456789.+-e") == std::string::npos;
+  };
+  std::string s = "|";
+  for (const auto& h : header) s += " " + cell(h) + " |";
+  s += "\n|";
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    bool right = i > 0;
+    for (const auto& r : rows) right = right && (i >= r.size() || numeric(r[i]));
+    s += right ? " ---: |" : " :--- |";
+  }
+  s += "\n";
+  for (const auto& r : rows) {
+    s += "|";
+    for (std::size_t i = 0; i < header.size(); ++i) s += " " + (i < r.size() ? cell(r[i]) : std::string()) + " |";
+    s += "\n";
+  }
+  return s;
+}
+
+std::string csv_label(const std::string& label) {
+  std::string s = label;
+  for (char& ch : s)
+    if (ch == ',') ch = ';';
+    else if (ch == '"') ch = '\'';
+  return s;
+}
+
+std::string count_of(std::size_t count, const std::string& singular, const std::string& plural) {
+  return std::to_string(count) + " " + (count == 1 ? singular : plural);
+}
+
+int grid_columns(std::size_t panels, double aspect) {
+  if (panels <= 1) return 1;
+  const int c = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(panels) * aspect)));
+  return std::clamp(c, 1, static_cast<int>(panels));
+}
+
+}  // namespace report_detail
+
+namespace {
+
+using namespace report_detail;
+
+/// GitHub's heading anchor: lower case, punctuation dropped, spaces to hyphens.
+std::string slug(const std::string& heading) {
+  std::string s;
+  for (unsigned char ch : heading) {
+    if (std::isalnum(ch)) s += static_cast<char>(std::tolower(ch));
+    else if (ch == ' ' || ch == '-') s += '-';
+    else if (ch == '_') s += '_';
+    else if (ch >= 0x80) s += static_cast<char>(ch);  // keep UTF-8 letters
+  }
+  return s;
+}
+
+std::string hz(double f) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", f);
+  return buf;
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  if (from.empty()) return s;
+  for (std::size_t pos = s.find(from); pos != std::string::npos; pos = s.find(from, pos + to.size())) s.replace(pos, from.size(), to);
+  return s;
+}
+
+std::string input_description(const Context& c) {
+  const StudyOptions& o = c.r.options;
+  (void)o;
+  if (c.torque)
+    return "joint torque at each DOF (Davidson & Charles 2017): magnitudes are tremor displacement per 1 N m of sinusoidal "
+           "torque, and uniform input means 1 N m at every DOF";
+  return "tremorogenic activity in each muscle (Corie & Charles 2019): magnitudes are tremor displacement per 1 a.u. of "
+         "sinusoidal activity, and uniform input means 1 a.u. in every muscle, the same fraction of each muscle's peak force";
+}
+
+std::string asked_section(const Context& c) {
+  const StudyOptions& o = c.r.options;
+  std::ostringstream s;
+  s << "## What the problem asked\n\n";
+  if (!o.description.empty()) s << o.description << "\n\n";
+  s << "- **Problem:** " << o.name << "\n";
+  s << "- **Model:** " << c.r.model_name << " (" << count_of(c.n, "DOF", "DOF") << ": " << join(c.r.dofs) << "; "
+    << count_of(c.p, c.input_word, c.inputs_word) << (c.torque ? "" : ": " + join(c.r.inputs)) << ")\n";
+  s << "- **Input:** " << input_description(c) << "\n";
+  s << "- **Band:** " << hz(o.band_low_hz) << "–" << hz(o.band_high_hz) << " Hz in steps of " << hz(o.band_step_hz)
+    << " Hz; **reference frequency** " << hz(o.reference_frequency_hz) << " Hz (phasors, magnitude table, coupling and sensitivity)\n";
+  if (!o.distal_dofs.empty()) s << "- **Distal DOF:** " << join(o.distal_dofs);
+  if (!c.torque && !o.forearm_muscles.empty()) s << "; **forearm muscles:** " << join(o.forearm_muscles);
+  if (!o.distal_dofs.empty() || (!c.torque && !o.forearm_muscles.empty())) s << "\n";
+  std::vector<std::string> run, skipped;
+  for (Analysis a : all_analyses()) {
+    const bool wanted = std::find(o.analyses.begin(), o.analyses.end(), a) != o.analyses.end();
+    (wanted ? run : skipped).push_back(to_string(a));
+  }
+  s << "- **Analyses run:** " << join(run) << (skipped.empty() ? "" : "; not run: " + join(skipped)) << "\n\n";
+  return s.str();
+}
+
+std::string how_to_read(const Context& c, bool plots) {
+  std::ostringstream s;
+  s << "## How to read this report\n\n";
+  s << "Each numbered section is one analysis of the study. The model is linear, so every result is a property of the "
+       "transfer matrix G(jw) from the "
+    << c.inputs_word << " to the " << c.n << " joint displacements: its magnitude |G_ik| (the *magnitude ratio*) is the "
+    << "amplitude of tremor in DOF i per unit amplitude of input k, reported in " << c.mag_unit << " (milliradians of "
+    << "displacement per " << (c.torque ? "newton metre of torque" : "arbitrary unit of activity") << "). Where magnitudes "
+    << "are summed over inputs, the inputs are taken as uniform and in phase: the paper's bound, since the relative phases "
+    << "of tremorogenic inputs are unknown. Every figure draws each DOF in the same colour; each caption says what to read "
+    << "from its figure. The CSV files beside this report hold each figure's data in SI units (rad, N, N m, s, Hz); the "
+    << "script fig_<name>.gp redraws fig_<name>.svg and .png from them (`gnuplot fig_<name>.gp` in this folder), and "
+    << "analysis.json holds all the numbers in one machine-readable file.";
+  if (!plots)
+    s << "\n\n**Figures were skipped** (plots disabled, e.g. `--no-plots`): the captions, tables, CSV files and gnuplot "
+         "scripts are all here, and `gnuplot fig_<name>.gp` draws any figure from them.";
+  s << "\n\n";
+  return s.str();
+}
+
+std::string at_a_glance(const Context& c) {
+  const StudyResult& r = c.r;
+  std::vector<std::string> lines;
+  if (r.magnitude) {
+    const auto& m = *r.magnitude;
+    lines.push_back(percent(m.decreasing_in_band_fraction) + " of the " + std::to_string(c.n * c.p) +
+                    " magnitude-ratio curves fall monotonically across the band" +
+                    (std::isfinite(m.resonance_below_band_fraction)
+                         ? "; " + percent(m.resonance_below_band_fraction) + " of the resonances lie below it"
+                         : std::string()));
+  }
+  if (r.table) {
+    const auto& t = *r.table;
+    const auto distal = c.distal();
+    if (!distal.empty() && std::isfinite(t.distal_dof_share))
+      lines.push_back("at " + hz(t.frequency_hz) + " Hz the distal DOF (" + join(r.options.distal_dofs) + ") carry " +
+                      percent(t.distal_dof_share) + " of the summed magnitude" +
+                      (std::isfinite(t.forearm_muscle_share)
+                           ? ", and the forearm muscles contribute " + percent(t.forearm_muscle_share) + " of it"
+                           : std::string()));
+  }
+  if (r.coupling)
+    lines.push_back("coupling: in " + percent(r.coupling->inertia_dominant_fraction_spread) +
+                    " of the spread pairs the '" + r.coupling->inertia_only_label + "' model carries more tremor than the '" +
+                    r.coupling->geometry_only_label + "' model");
+  if (!r.principles.empty()) {
+    std::vector<std::string> held, failed;
+    for (const auto& p : r.principles) (p.holds ? held : failed).push_back(std::to_string(p.id));
+    std::string line = "principles checked: ";
+    if (!held.empty()) line += (held.size() == 1 ? "principle " : "principles ") + join_and(held) + " hold";
+    if (!failed.empty()) line += std::string(held.empty() ? "" : "; ") + (failed.size() == 1 ? "principle " : "principles ") +
+                                 join_and(failed) + (failed.size() == 1 ? " does" : " do") + " not hold";
+    lines.push_back(line + " in this model");
+  }
+  if (lines.empty()) return "";
+  std::string s = "**At a glance:**\n\n";
+  for (auto l : lines) {
+    l[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(l[0])));
+    s += "- " + l + ".\n";
+  }
+  return s + "\n";
+}
+
+std::string figure_markdown(const ReportFigure& f, int number, bool plots, const std::vector<std::string>& data_names) {
+  std::ostringstream s;
+  const std::string& stem = f.figure.name;
+  if (plots) s << "![Figure " << number << ": " << f.title << "](" << stem << ".svg)\n\n";
+  s << "**Figure " << number << ".** " << f.caption;
+  if (!plots) s << " *(Not drawn: figures were skipped; `gnuplot " << stem << ".gp` draws it.)*";
+  s << "\n\n";
+  std::vector<std::string> links;
+  if (plots) links.push_back("[PNG](" + stem + ".png)");
+  for (const auto& d : data_names) links.push_back("[" + d + "](" + d + ")");
+  links.push_back("[" + stem + ".gp](" + stem + ".gp)");
+  s << "<sub>Files: " << join(links, " · ") << "</sub>\n\n";
+  return s.str();
+}
+
+}  // namespace
+
+void write_analysis_report(const StudyResult& result, const ResultsFolder& folder, const AnalysisReportOptions& options) {
+  PlotOptions plot;
+  plot.gnuplot = options.gnuplot;
+  std::string gnuplot_text;
+  // Fail before writing anything when figures are wanted and gnuplot cannot run.
+  if (options.plots) gnuplot_text = gnuplot_version(options.gnuplot);
+
   folder.write("analysis.json", analysis_json(result));
+  const Context c = make_context(result);
+
+  std::vector<Section> sections;
+  for (auto builder : {time_domain_section, impulse_section, magnitude_section, phasor_section, magnitude_table_section,
+                       top_contributors_section, coupling_section, sensitivity_section, principles_section})
+    if (auto s = builder(c)) sections.push_back(std::move(*s));
+
+  // Data first: the figures read it.
+  for (const auto& s : sections)
+    for (const auto& d : s.data) folder.write(d.name, d.content);
+
+  // Number the figures in report order, then render them.
+  std::vector<std::pair<std::string, std::string>> figure_tokens;  // {fig:name} -> "Figure N"
+  int number = 0;
+  for (const auto& s : sections)
+    for (const auto& b : s.blocks)
+      if (b.figure) figure_tokens.emplace_back("{fig:" + b.figure->figure.name + "}", "Figure " + std::to_string(++number));
+  auto resolve = [&](std::string text) {
+    for (const auto& [token, name] : figure_tokens) text = replace_all(text, token, name);
+    return text;
+  };
+  std::vector<std::string> figure_files;
+  for (const auto& s : sections)
+    for (const auto& b : s.blocks)
+      if (b.figure) {
+        const RenderedFigure rf = render_figure(b.figure->figure, folder.staging(), plot, options.plots);
+        figure_files.push_back(rf.script);
+        for (const auto& i : rf.images) figure_files.push_back(i);
+      }
+
+  std::ostringstream md;
+  const StudyOptions& o = result.options;
+  md << "# Tremor propagation study: " << o.name << "\n\n";
+  md << "Model **" << result.model_name << "**, " << (c.torque ? "torque" : "muscle-activity") << " input, band " << hz(o.band_low_hz)
+     << "–" << hz(o.band_high_hz) << " Hz, reference frequency " << hz(o.reference_frequency_hz) << " Hz. Written by `tremor analyse`"
+     << (c.torque ? " (the torque-input study of Davidson & Charles 2017)" : " (the study of Corie & Charles 2019)") << ".\n\n";
+  md << asked_section(c);
+  md << how_to_read(c, options.plots);
+  md << "## Contents\n\n";
+  std::vector<std::string> headings;
+  for (std::size_t i = 0; i < sections.size(); ++i) headings.push_back(std::to_string(i + 1) + ". " + sections[i].title);
+  for (const auto& h : headings) md << "- [" << h << "](#" << slug(h) << ")\n";
+  md << "- [Files in this folder](#files-in-this-folder)\n\n";
+  md << at_a_glance(c);
+
+  number = 0;
+  for (std::size_t i = 0; i < sections.size(); ++i) {
+    const Section& s = sections[i];
+    md << "<a id=\"" << slug(headings[i]) << "\"></a>\n\n## " << headings[i] << "\n\n";
+    for (const auto& b : s.blocks) {
+      if (b.figure) md << resolve(figure_markdown(*b.figure, ++number, options.plots, b.figure->figure.data_files));
+      else md << resolve(b.markdown) << "\n\n";
+    }
+  }
+
+  md << "<a id=\"files-in-this-folder\"></a>\n\n## Files in this folder\n\n";
+  md << "- [report.md](report.md): this report\n";
+  md << "- [analysis.json](analysis.json): every number of the study (format tremor-analysis-result/1)\n";
+  for (const auto& s : sections)
+    for (const auto& d : s.data) md << "- [" << d.name << "](" << d.name << "): " << d.description << "\n";
+  std::vector<std::string> figs;
+  for (const auto& f : figure_files) figs.push_back("[" + f + "](" + f + ")");
+  if (!figs.empty()) md << "- Figures and their gnuplot scripts: " << join(figs, ", ") << "\n";
+  md << "\n";
+  if (options.plots) md << "<sub>Figures drawn by " << gnuplot_text << ".</sub>\n";
+  folder.write("report.md", md.str());
 }
 
 }  // namespace tremor

@@ -1,7 +1,10 @@
 #include "tremor/response/frequency_response.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
+#include <utility>
 
 namespace tremor {
 
@@ -49,42 +52,600 @@ Eigen::MatrixXcd dynamic_stiffness(const LimbModel& model, double omega) {
   return z;
 }
 
-ResponseWorkspace::ResponseWorkspace(const LimbModel& model)
-    : z_(model.dof_count(), model.dof_count()),
-      rhs_(model.dof_count(), model.muscle_count()),
-      gains_(model.muscle_count()),
-      lu_(model.dof_count()) {}
+// ---------------------------------------------------------------------------------------------
+// The response kernel. A frequency point of the 7 x 15 model is ~7 kflop, so Eigen's dynamic-size
+// PartialPivLU (pointer chasing, scalar complex arithmetic, a separate solve pass) spends most of
+// its time outside arithmetic. Here every row of [Z | B] is a few blocks of 8 doubles with real and
+// imaginary parts apart, and each row operation of the elimination and back substitution is a
+// handful of vector multiply-adds over whole blocks.
+//
+// At this size the elimination is bound by its chain of dependent steps (pivot -> reciprocal ->
+// multipliers -> updated next column -> next pivot), so the kernel first tries the previous
+// call's pivot order: the rows are stored in that order and step k checks, off the chain, that its
+// pivot is still the largest candidate; only if a check fails is the elimination redone with the
+// search. Along a frequency sweep the order rarely changes. Either way the pivots satisfy partial
+// pivoting on the current Z.
 
-void ResponseWorkspace::factorise(const LimbModel& model, double omega) {
-  const Eigen::Index n = model.dof_count();
-  if (z_.rows() != n) z_.resize(n, n);
-  z_.real() = model.stiffness - omega * omega * model.inertia;
-  z_.imag() = omega * model.damping;
-  lu_.compute(z_);
+namespace {
+
+// The kernel is written once over a vector type V of W doubles and compiled for AVX-512 (W = 8),
+// AVX2 (4) and baseline x86-64 (SSE2, 2); the CPU's widest is picked at first use. GCC and Clang
+// vector extensions give arithmetic on V without intrinsics. Elsewhere V is plain double.
+template <class V>
+struct VectorWidth;
+template <>
+struct VectorWidth<double> {
+  static constexpr int value = 1;
+};
+#if defined(__GNUC__)
+typedef double Vector2 __attribute__((vector_size(16)));
+typedef double Vector4 __attribute__((vector_size(32)));
+typedef double Vector8 __attribute__((vector_size(64)));
+template <>
+struct VectorWidth<Vector2> {
+  static constexpr int value = 2;
+};
+template <>
+struct VectorWidth<Vector4> {
+  static constexpr int value = 4;
+};
+template <>
+struct VectorWidth<Vector8> {
+  static constexpr int value = 8;
+};
+#define TREMOR_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define TREMOR_ALWAYS_INLINE inline
+#endif
+
+// Everything below is always inlined into a function compiled for V's instruction set, so the
+// calling convention of vector arguments (what -Wpsabi warns about) never matters.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+// memcpy keeps the aliasing rules (the storage is double) and compiles to one vector move.
+template <class V>
+TREMOR_ALWAYS_INLINE V load(const double* p) {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <class V>
+TREMOR_ALWAYS_INLINE void store(double* p, const V& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+template <class V>
+TREMOR_ALWAYS_INLINE V splat(double s) {
+  return V{} + s;
 }
 
-void ResponseWorkspace::force(const LimbModel& model, double omega, Eigen::MatrixXcd& out) {
-  factorise(model, omega);
-  rhs_ = model.moment_arm_m.cast<Complex>();
-  out.resize(model.dof_count(), model.muscle_count());
-  out.noalias() = lu_.solve(rhs_);
+// 1 / (re + j im). The plain formula (re - j im) / (re^2 + im^2) is 6 flops; std::complex's scaled
+// division takes over when the squared magnitude would overflow, underflow or vanish.
+TREMOR_ALWAYS_INLINE Complex reciprocal(double re, double im) {
+  const double magnitude2 = re * re + im * im;
+  if (std::isnormal(magnitude2) && magnitude2 < 1e300) [[likely]] {
+    const double scale = 1.0 / magnitude2;
+    return {re * scale, -im * scale};
+  }
+  return Complex(1.0) / Complex(re, im);
+}
+
+constexpr int block_lanes = 8;  // doubles per block, whatever the vector width
+
+// Everything one evaluation reads and writes; block-structured arrays are given as double*, in the
+// layouts of ResponseWorkspace's members.
+struct KernelArguments {
+  int n = 0;           // DOFs
+  int columns = 0;     // columns of B
+  int z_blocks = 0;    // blocks of a row's Z part
+  int rhs_blocks = 0;  // blocks of a row's B part
+  double omega = 0;
+  bool apply_gains = false;            // B = M diag(G1) rather than the source rows as they are
+  const double* z_source = nullptr;    // row i: K, I, D blocks
+  const double* rhs_source = nullptr;  // row i: rhs_blocks blocks (M or identity)
+  const double* muscles = nullptr;     // t1, t2, C blocks (when apply_gains)
+  double* gains = nullptr;             // out: real then imaginary blocks of G1 (when apply_gains)
+  Complex* gains_out = nullptr;        // out: the same as m complex numbers
+  double* rows = nullptr;              // work: the augmented rows, 2 n (z_blocks + rhs_blocks) blocks
+  int* pivot_rows = nullptr;           // in (order to try) and out: row of Z chosen at step k
+  int* storage_rows = nullptr;         // out: storage row of step k
+  double* lower = nullptr;             // out: 2 n n
+  double* pivot_inverse = nullptr;     // out: 2 n
+  Complex* out = nullptr;              // out: the n x columns solution, column-major
+};
+
+// Lane `lane` of a vector (the vector itself when V is double).
+template <class V>
+TREMOR_ALWAYS_INLINE double lane_of(const V& v, int lane) {
+  if constexpr (VectorWidth<V>::value == 1) {
+    (void)lane;
+    return v;
+  } else {
+    return v[lane];
+  }
+}
+
+// G1 = C / ((1 + j w t1)(1 + j w t2)), with (1 + j x)(1 + j y) = (1 - x y) + j (x + y), for the
+// `count` doubles (whole vectors) of the muscle blocks; padding lanes have C = 0 and so gain 0.
+// Also writes the gains as the first a.columns complex numbers of a.gains_out.
+template <class V>
+TREMOR_ALWAYS_INLINE void excitation_gains_with(const KernelArguments& a, V* gain_re, V* gain_im, int count) {
+  constexpr int W = VectorWidth<V>::value;
+  const double w = a.omega;
+  for (int o = 0; o < count; o += W) {
+    const V x = w * load<V>(a.muscles + o), y = w * load<V>(a.muscles + count + o);
+    const V c = load<V>(a.muscles + 2 * count + o);
+    const V dr = 1.0 - x * y, di = x + y;
+    const V scale = c / (dr * dr + di * di);
+    gain_re[o / W] = scale * dr;
+    gain_im[o / W] = -(scale * di);
+  }
+  double* g = reinterpret_cast<double*>(a.gains_out);
+  for (int col = 0; col < a.columns; ++col) {
+    g[2 * col] = lane_of(gain_re[col / W], col % W);
+    g[2 * col + 1] = lane_of(gain_im[col / W], col % W);
+  }
+}
+
+// ----- Any size: rows in memory, the pivot searched at every step. --------------------------------
+//
+// Storage row i is Z's row i; rows never move, pivot_rows records the choice (the largest |z|^2 of
+// the column among the rows not yet used). No entry is set to zero on elimination: every row
+// operation runs over whole blocks, and what it leaves left of the pivot column is never read.
+template <class V>
+TREMOR_ALWAYS_INLINE void eliminate_and_solve_searching(const KernelArguments& a) {
+  constexpr int W = VectorWidth<V>::value;
+  const int n = a.n, zb = a.z_blocks, bb = a.rhs_blocks;
+  const int row_doubles = block_lanes * (zb + bb), z_doubles = block_lanes * zb, rhs_doubles = block_lanes * bb;
+  double* const rows = a.rows;
+  const auto real_row = [&](int s) { return rows + 2 * s * row_doubles; };
+  const auto imag_row = [&](int s) { return rows + (2 * s + 1) * row_doubles; };
+  int* const pivot_rows = a.pivot_rows;
+  const double w = a.omega, w2 = w * w;
+
+  if (a.apply_gains) {
+    // The gains are written to a.gains as blocks, which the rows below read back.
+    std::vector<V> re(static_cast<std::size_t>(rhs_doubles / W)), im(re.size());
+    excitation_gains_with<V>(a, re.data(), im.data(), rhs_doubles);
+    for (int o = 0; o < rhs_doubles; o += W) {
+      store(a.gains + o, re[static_cast<std::size_t>(o / W)]);
+      store(a.gains + rhs_doubles + o, im[static_cast<std::size_t>(o / W)]);
+    }
+  }
+
+  // Row i of [Z | B]: Z = K - w^2 I + j w D, B = source (times G1 column by column).
+  for (int i = 0; i < n; ++i) {
+    const double* source = a.z_source + 3 * i * z_doubles;
+    double* re = real_row(i);
+    double* im = imag_row(i);
+    for (int o = 0; o < z_doubles; o += W) {
+      store(re + o, load<V>(source + o) - w2 * load<V>(source + z_doubles + o));
+      store(im + o, w * load<V>(source + 2 * z_doubles + o));
+    }
+    const double* rhs = a.rhs_source + i * rhs_doubles;
+    for (int o = 0; o < rhs_doubles; o += W) {
+      const V r = load<V>(rhs + o);
+      store(re + z_doubles + o, a.apply_gains ? r * load<V>(a.gains + o) : r);
+      store(im + z_doubles + o, a.apply_gains ? r * load<V>(a.gains + rhs_doubles + o) : splat<V>(0.0));
+    }
+  }
+
+  for (int i = 0; i < n; ++i) pivot_rows[i] = i;
+  for (int k = 0; k < n; ++k) {
+    int best = k;
+    double best_score = -1;
+    for (int t = k; t < n; ++t) {
+      const double zr = real_row(pivot_rows[t])[k], zi = imag_row(pivot_rows[t])[k];
+      if (zr * zr + zi * zi > best_score) {
+        best_score = zr * zr + zi * zi;
+        best = t;
+      }
+    }
+    std::swap(pivot_rows[k], pivot_rows[best]);
+    const int p = pivot_rows[k];
+    a.storage_rows[k] = p;
+    const double* pr_row = real_row(p);
+    const double* pi_row = imag_row(p);
+    const Complex inverse = reciprocal(pr_row[k], pi_row[k]);
+    const double vr = inverse.real(), vi = inverse.imag();
+    a.pivot_inverse[2 * k] = vr;
+    a.pivot_inverse[2 * k + 1] = vi;
+    const int first = k - k % block_lanes;  // blocks left of column k's hold only eliminated entries
+    for (int t = k + 1; t < n; ++t) {
+      const int i = pivot_rows[t];
+      double* re = real_row(i);
+      double* im = imag_row(i);
+      const double ar = re[k], ai = im[k];
+      const double lr = ar * vr - ai * vi, li = ar * vi + ai * vr;
+      a.lower[2 * (i * n + k)] = lr;
+      a.lower[2 * (i * n + k) + 1] = li;
+      // row_i -= l row_p
+      for (int o = first; o < row_doubles; o += W) {
+        const V qr = load<V>(pr_row + o), qi = load<V>(pi_row + o);
+        store(re + o, load<V>(re + o) - lr * qr + li * qi);
+        store(im + o, load<V>(im + o) - lr * qi - li * qr);
+      }
+    }
+  }
+
+  // x_k = (y_k - sum_{j > k} U(k, j) x_j) / U(k, k), from the last row up, one vector of B at a
+  // time; the terms' real and imaginary products go to separate accumulators (shorter chains).
+  for (int k = n - 1; k >= 0; --k) {
+    const int p = pivot_rows[k];
+    double* re = real_row(p);
+    double* im = imag_row(p);
+    const double vr = a.pivot_inverse[2 * k], vi = a.pivot_inverse[2 * k + 1];
+    for (int o = z_doubles; o < row_doubles; o += W) {
+      V re_a = load<V>(re + o), im_a = load<V>(im + o);
+      V re_b = splat<V>(0.0), im_b = splat<V>(0.0);
+      for (int j = n - 1; j > k; --j) {
+        const int q = pivot_rows[j];
+        const double ur = re[j], ui = im[j];
+        const V xr = load<V>(real_row(q) + o), xi = load<V>(imag_row(q) + o);
+        re_a = re_a - ur * xr;
+        re_b = re_b + ui * xi;
+        im_a = im_a - ur * xi;
+        im_b = im_b - ui * xr;
+      }
+      const V sr = re_a + re_b, si = im_a + im_b;
+      store(re + o, vr * sr - vi * si);
+      store(im + o, vi * sr + vr * si);
+    }
+  }
+
+  // Row k of the solution into row k of the column-major result, one 16-byte (re, im) per entry.
+  double* out = reinterpret_cast<double*>(a.out);
+  for (int k = 0; k < n; ++k) {
+    const double* re = real_row(pivot_rows[k]) + z_doubles;
+    const double* im = imag_row(pivot_rows[k]) + z_doubles;
+    for (int col = 0; col < a.columns; ++col) {
+      const double entry[2] = {re[col], im[col]};
+      std::memcpy(out + 2 * (col * n + k), entry, sizeof entry);
+    }
+  }
+}
+
+// ----- Up to 8 DOFs and 16 columns, with the previous pivot order. -------------------------------
+//
+// Every loop is unrolled to 8 rows (rows past n are skipped by branches that always go the same
+// way), so every index is a constant and the rows of [Z | B] live in registers. Storage row s is
+// Z's row pivot_rows[s], so step k's pivot is row k; the result is false, and the evaluation is to
+// be redone by eliminate_and_solve_searching, if some step's pivot is not (one of) the largest
+// |z|^2 of its column. Checking costs a comparison per entry and is off the chain of dependent
+// steps (pivot -> reciprocal -> multipliers -> next column -> next pivot) that bounds this size.
+#if defined(__clang__)
+#define TREMOR_UNROLL _Pragma("unroll")
+#elif defined(__GNUC__)
+#define TREMOR_UNROLL _Pragma("GCC unroll 16")
+#else
+#define TREMOR_UNROLL
+#endif
+
+template <class V>
+TREMOR_ALWAYS_INLINE bool eliminate_and_solve_small(const KernelArguments& a) {
+  constexpr int W = VectorWidth<V>::value;
+  constexpr int R = 8;         // rows unrolled to
+  constexpr int ZV = 8 / W;    // vectors of a row's Z part (one block)
+  constexpr int BV = 16 / W;   // vectors of a row's B part (two blocks)
+  const int n = a.n, source_doubles = block_lanes * a.rhs_blocks;  // rhs_blocks is 1 or 2
+  const double w = a.omega, w2 = w * w;
+  const int* const pivot_rows = a.pivot_rows;
+
+  V gain_re[BV] = {}, gain_im[BV] = {};
+  if (a.apply_gains) excitation_gains_with<V>(a, gain_re, gain_im, source_doubles);
+
+  V zr[R][ZV] = {}, zi[R][ZV] = {}, br[R][BV] = {}, bi[R][BV] = {};
+  TREMOR_UNROLL for (int s = 0; s < R; ++s) {
+    if (s >= n) break;
+    const int i = pivot_rows[s];
+    const double* source = a.z_source + 3 * i * block_lanes;
+    TREMOR_UNROLL for (int v = 0; v < ZV; ++v) {
+      zr[s][v] = load<V>(source + v * W) - w2 * load<V>(source + block_lanes + v * W);
+      zi[s][v] = w * load<V>(source + 2 * block_lanes + v * W);
+    }
+    const double* rhs = a.rhs_source + i * source_doubles;
+    TREMOR_UNROLL for (int v = 0; v < BV; ++v) {
+      if (v * W >= source_doubles) break;
+      const V r = load<V>(rhs + v * W);
+      br[s][v] = a.apply_gains ? r * gain_re[v] : r;
+      bi[s][v] = a.apply_gains ? r * gain_im[v] : splat<V>(0.0);
+    }
+  }
+
+  bool pivots_hold = true;
+  TREMOR_UNROLL for (int k = 0; k < R; ++k) {
+    if (k >= n) break;
+    const double ur = lane_of(zr[k][k / W], k % W), ui = lane_of(zi[k][k / W], k % W);
+    const double magnitude2 = ur * ur + ui * ui;
+    const Complex inverse = reciprocal(ur, ui);
+    const double vr = inverse.real(), vi = inverse.imag();
+    a.pivot_inverse[2 * k] = vr;
+    a.pivot_inverse[2 * k + 1] = vi;
+    TREMOR_UNROLL for (int t = k + 1; t < R; ++t) {
+      if (t >= n) break;
+      const double ar = lane_of(zr[t][k / W], k % W), ai = lane_of(zi[t][k / W], k % W);
+      pivots_hold &= ar * ar + ai * ai <= magnitude2;
+      const double lr = ar * vr - ai * vi, li = ar * vi + ai * vr;
+      a.lower[2 * (t * n + k)] = lr;
+      a.lower[2 * (t * n + k) + 1] = li;
+      TREMOR_UNROLL for (int v = 0; v < ZV; ++v) {
+        const V nr = zr[t][v] - lr * zr[k][v] + li * zi[k][v];
+        zi[t][v] = zi[t][v] - lr * zi[k][v] - li * zr[k][v];
+        zr[t][v] = nr;
+      }
+      TREMOR_UNROLL for (int v = 0; v < BV; ++v) {
+        const V nr = br[t][v] - lr * br[k][v] + li * bi[k][v];
+        bi[t][v] = bi[t][v] - lr * bi[k][v] - li * br[k][v];
+        br[t][v] = nr;
+      }
+    }
+  }
+  if (!pivots_hold) return false;
+
+  // Back substitution as in eliminate_and_solve_searching.
+  TREMOR_UNROLL for (int k = R - 1; k >= 0; --k) {
+    if (k >= n) continue;
+    const double vr = a.pivot_inverse[2 * k], vi = a.pivot_inverse[2 * k + 1];
+    V re_a[BV], im_a[BV], re_b[BV], im_b[BV];
+    TREMOR_UNROLL for (int v = 0; v < BV; ++v) {
+      re_a[v] = br[k][v];
+      im_a[v] = bi[k][v];
+      re_b[v] = splat<V>(0.0);
+      im_b[v] = splat<V>(0.0);
+    }
+    TREMOR_UNROLL for (int j = R - 1; j > k; --j) {
+      if (j >= n) continue;
+      const double ur = lane_of(zr[k][j / W], j % W), ui = lane_of(zi[k][j / W], j % W);
+      TREMOR_UNROLL for (int v = 0; v < BV; ++v) {
+        re_a[v] = re_a[v] - ur * br[j][v];
+        re_b[v] = re_b[v] + ui * bi[j][v];
+        im_a[v] = im_a[v] - ur * bi[j][v];
+        im_b[v] = im_b[v] - ui * br[j][v];
+      }
+    }
+    TREMOR_UNROLL for (int v = 0; v < BV; ++v) {
+      const V sr = re_a[v] + re_b[v], si = im_a[v] + im_b[v];
+      br[k][v] = vr * sr - vi * si;
+      bi[k][v] = vi * sr + vr * si;
+    }
+  }
+
+  // U for solve(): storage row s is step s.
+  const int row_doubles = block_lanes * (1 + a.rhs_blocks);
+  TREMOR_UNROLL for (int s = 0; s < R; ++s) {
+    if (s >= n) break;
+    a.storage_rows[s] = s;
+    TREMOR_UNROLL for (int v = 0; v < ZV; ++v) {
+      store(a.rows + 2 * s * row_doubles + v * W, zr[s][v]);
+      store(a.rows + (2 * s + 1) * row_doubles + v * W, zi[s][v]);
+    }
+  }
+
+  // Row k of the solution into row k of the column-major result, one 16-byte (re, im) per entry.
+  double* out = reinterpret_cast<double*>(a.out);
+  TREMOR_UNROLL for (int k = 0; k < R; ++k) {
+    if (k >= n) break;
+    TREMOR_UNROLL for (int col = 0; col < 2 * block_lanes; ++col) {
+      if (col >= a.columns) break;
+      const double entry[2] = {lane_of(br[k][col / W], col % W), lane_of(bi[k][col / W], col % W)};
+      std::memcpy(out + 2 * (col * n + k), entry, sizeof entry);
+    }
+  }
+  return true;
+}
+
+template <class V>
+TREMOR_ALWAYS_INLINE void evaluate_response_with(const KernelArguments& a, bool try_previous_order) {
+  if (try_previous_order && a.z_blocks == 1 && a.rhs_blocks <= 2 && eliminate_and_solve_small<V>(a)) return;
+  eliminate_and_solve_searching<V>(a);
+}
+
+// Whether a[0, count) == b[0, count), entry by entry.
+template <class V>
+TREMOR_ALWAYS_INLINE bool same_values_with(const double* a, const double* b, int count) {
+  constexpr int W = VectorWidth<V>::value;
+  int o = 0;
+  if constexpr (W > 1) {
+    auto differ = V{} != V{};
+    for (; o + W <= count; o += W) differ |= load<V>(a + o) != load<V>(b + o);
+    for (int c = 0; c < W; ++c)
+      if (differ[c]) return false;
+  }
+  for (; o < count; ++o)
+    if (a[o] != b[o]) return false;
+  return true;
+}
+
+#pragma GCC diagnostic pop
+
+struct KernelSet {
+  void (*evaluate)(const KernelArguments&, bool try_previous_order);
+  bool (*same_values)(const double*, const double*, int);
+};
+
+#if defined(__GNUC__) && defined(__x86_64__)
+#define TREMOR_AVX512 gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")
+#define TREMOR_AVX2 gnu::target("avx2,fma")
+[[TREMOR_AVX512]] void evaluate_avx512(const KernelArguments& a, bool t) { evaluate_response_with<Vector8>(a, t); }
+[[TREMOR_AVX512]] bool same_values_avx512(const double* a, const double* b, int c) { return same_values_with<Vector8>(a, b, c); }
+[[TREMOR_AVX2]] void evaluate_avx2(const KernelArguments& a, bool t) { evaluate_response_with<Vector4>(a, t); }
+[[TREMOR_AVX2]] bool same_values_avx2(const double* a, const double* b, int c) { return same_values_with<Vector4>(a, b, c); }
+void evaluate_sse2(const KernelArguments& a, bool t) { evaluate_response_with<Vector2>(a, t); }
+bool same_values_sse2(const double* a, const double* b, int c) { return same_values_with<Vector2>(a, b, c); }
+
+KernelSet pick_kernels() {
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
+    return {evaluate_avx512, same_values_avx512};
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return {evaluate_avx2, same_values_avx2};
+  return {evaluate_sse2, same_values_sse2};
+}
+#else
+void evaluate_portable(const KernelArguments& a, bool t) { evaluate_response_with<double>(a, t); }
+bool same_values_portable(const double* a, const double* b, int c) { return same_values_with<double>(a, b, c); }
+KernelSet pick_kernels() { return {evaluate_portable, same_values_portable}; }
+#endif
+
+// The CPU's kernels, chosen once per process (thread-safe static initialisation).
+const KernelSet& kernels() {
+  static const KernelSet set = pick_kernels();
+  return set;
+}
+
+std::size_t blocks_for(Eigen::Index columns) { return static_cast<std::size_t>((columns + 7) / 8); }
+
+bool same_matrix(const Eigen::MatrixXd& seen, const Eigen::MatrixXd& now) {
+  return seen.rows() == now.rows() && seen.cols() == now.cols() &&
+         kernels().same_values(seen.data(), now.data(), static_cast<int>(now.size()));
+}
+
+}  // namespace
+
+ResponseWorkspace::ResponseWorkspace(const LimbModel& model) : gains_(model.muscle_count()), lu_(model.dof_count()) {
+  refresh_model_layout(model);
+}
+
+void ResponseWorkspace::refresh_model_layout(const LimbModel& model) {
+  const Eigen::Index n = model.dof_count(), m = model.muscle_count();
+  seen_stiffness_ = model.stiffness;
+  seen_inertia_ = model.inertia;
+  seen_damping_ = model.damping;
+  seen_moment_arm_ = model.moment_arm_m;
+
+  const std::size_t zb = blocks_for(n), mb = blocks_for(m), rows = static_cast<std::size_t>(n);
+  // Column col of a block row starting at block first_block is double 8 first_block + col.
+  auto put = [](Blocks& blocks, std::size_t first_block, Eigen::Index col, double value) {
+    blocks[8 * first_block + static_cast<std::size_t>(col)] = value;
+  };
+  z_source_rows_.assign(8 * 3 * rows * zb, 0.0);
+  moment_arm_rows_.assign(8 * rows * mb, 0.0);
+  identity_rows_.assign(8 * rows * zb, 0.0);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const std::size_t z_first = 3 * static_cast<std::size_t>(i) * zb;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      put(z_source_rows_, z_first, j, model.stiffness(i, j));
+      put(z_source_rows_, z_first + zb, j, model.inertia(i, j));
+      put(z_source_rows_, z_first + 2 * zb, j, model.damping(i, j));
+    }
+    for (Eigen::Index k = 0; k < m; ++k) put(moment_arm_rows_, static_cast<std::size_t>(i) * mb, k, model.moment_arm_m(i, k));
+    put(identity_rows_, static_cast<std::size_t>(i) * zb, i, 1.0);
+  }
+  muscle_lanes_.assign(8 * 3 * mb, 0.0);
+  gain_blocks_.assign(8 * 2 * mb, 0.0);
+  rows_.assign(8 * 2 * rows * (zb + std::max(zb, mb)), 0.0);
+  pivot_rows_.assign(rows, 0);
+  storage_rows_.assign(rows, 0);
+  lower_.assign(2 * rows * rows, 0.0);
+  pivot_inverse_.assign(2 * rows, 0.0);
+  pivot_order_known_ = false;
+  factorised_ = false;
+}
+
+void ResponseWorkspace::evaluate(const LimbModel& model, double omega, RightHandSide rhs, Eigen::MatrixXcd& out) {
+  if (!same_matrix(seen_stiffness_, model.stiffness) || !same_matrix(seen_inertia_, model.inertia) ||
+      !same_matrix(seen_damping_, model.damping) || !same_matrix(seen_moment_arm_, model.moment_arm_m) ||
+      muscle_lanes_.size() != 8 * 3 * blocks_for(model.muscle_count()))
+    refresh_model_layout(model);
+  const Eigen::Index n = model.dof_count(), m = model.muscle_count();
+  const Eigen::Index columns = rhs == RightHandSide::identity ? n : m;
+  const std::size_t zb = blocks_for(n), bb = blocks_for(columns);
+  row_blocks_ = zb + bb;
+  if (out.rows() != n || out.cols() != columns) out.resize(n, columns);
+  const bool apply_gains = rhs == RightHandSide::moment_arms_times_gains;
+  if (apply_gains) {
+    if (gains_.size() != m) gains_.resize(m);
+    // Muscle parameters are read on every call (a few scalars; cheaper than checking them).
+    const std::size_t mb = blocks_for(m);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(m); ++k) {
+      const Muscle& mu = model.muscles[k];
+      muscle_lanes_[k] = mu.t1_s;
+      muscle_lanes_[8 * mb + k] = mu.t2_s;
+      muscle_lanes_[16 * mb + k] = mu.peak_force_n;
+    }
+  }
+
+  KernelArguments args;
+  args.n = static_cast<int>(n);
+  args.columns = static_cast<int>(columns);
+  args.z_blocks = static_cast<int>(zb);
+  args.rhs_blocks = static_cast<int>(bb);
+  args.omega = omega;
+  args.apply_gains = apply_gains;
+  args.z_source = z_source_rows_.data();
+  args.rhs_source = (rhs == RightHandSide::identity ? identity_rows_ : moment_arm_rows_).data();
+  args.muscles = muscle_lanes_.data();
+  args.gains = gain_blocks_.data();
+  args.gains_out = gains_.data();
+  args.rows = rows_.data();
+  args.pivot_rows = pivot_rows_.data();
+  args.storage_rows = storage_rows_.data();
+  args.lower = lower_.data();
+  args.pivot_inverse = pivot_inverse_.data();
+  args.out = out.data();
+  kernels().evaluate(args, pivot_order_known_);
+
+  pivot_order_known_ = true;
+  omega_ = omega;
+  factorised_ = true;
+  lu_current_ = false;
 }
 
 void ResponseWorkspace::full(const LimbModel& model, double omega, Eigen::MatrixXcd& out) {
-  const Eigen::Index m = model.muscle_count();
-  if (gains_.size() != m) gains_.resize(m);
-  for (Eigen::Index k = 0; k < m; ++k) {
-    const Muscle& mu = model.muscles[static_cast<std::size_t>(k)];
-    gains_(k) = mu.peak_force_n / (Complex(1.0, omega * mu.t1_s) * Complex(1.0, omega * mu.t2_s));
-  }
-  force(model, omega, out);
-  out *= gains_.asDiagonal();
+  evaluate(model, omega, RightHandSide::moment_arms_times_gains, out);
+}
+
+void ResponseWorkspace::force(const LimbModel& model, double omega, Eigen::MatrixXcd& out) {
+  evaluate(model, omega, RightHandSide::moment_arms, out);
 }
 
 void ResponseWorkspace::impedance(const LimbModel& model, double omega, Eigen::MatrixXcd& out) {
-  factorise(model, omega);
-  out.resize(model.dof_count(), model.dof_count());
-  out = lu_.inverse();
+  evaluate(model, omega, RightHandSide::identity, out);
+}
+
+void ResponseWorkspace::solve(const Eigen::MatrixXcd& rhs, Eigen::MatrixXcd& out) const {
+  if (!factorised_) throw std::logic_error("ResponseWorkspace::solve before full(), force() or impedance()");
+  const Eigen::Index n = static_cast<Eigen::Index>(pivot_rows_.size());
+  if (rhs.rows() != n) throw std::logic_error("ResponseWorkspace::solve: the right-hand side needs one row per DOF");
+  const std::size_t row_doubles = 8 * row_blocks_;
+  const auto step = [](Eigen::Index k) { return static_cast<std::size_t>(k); };
+  // U(k, j), L(k, j) and 1 / U(k, k) of step k, from the storage row of step k.
+  const auto u = [&](Eigen::Index k, Eigen::Index j) {
+    const std::size_t at = 2 * static_cast<std::size_t>(storage_rows_[step(k)]) * row_doubles + step(j);
+    return Complex(rows_[at], rows_[at + row_doubles]);
+  };
+  const auto l = [&](Eigen::Index k, Eigen::Index j) {
+    const std::size_t at = 2 * (static_cast<std::size_t>(storage_rows_[step(k)]) * step(n) + step(j));
+    return Complex(lower_[at], lower_[at + 1]);
+  };
+  const auto inverse = [&](Eigen::Index k) { return Complex(pivot_inverse_[2 * step(k)], pivot_inverse_[2 * step(k) + 1]); };
+  Eigen::MatrixXcd x(n, rhs.cols());  // rhs and out may be the same matrix
+  for (Eigen::Index c = 0; c < rhs.cols(); ++c) {
+    // L y = P b ...
+    for (Eigen::Index k = 0; k < n; ++k) {
+      Complex y = rhs(pivot_rows_[step(k)], c);
+      for (Eigen::Index j = 0; j < k; ++j) y -= l(k, j) * x(j, c);
+      x(k, c) = y;
+    }
+    // ... then U x = y.
+    for (Eigen::Index k = n - 1; k >= 0; --k) {
+      Complex s = x(k, c);
+      for (Eigen::Index j = k + 1; j < n; ++j) s -= u(k, j) * x(j, c);
+      x(k, c) = s * inverse(k);
+    }
+  }
+  out = std::move(x);
+}
+
+const Eigen::PartialPivLU<Eigen::MatrixXcd>& ResponseWorkspace::lu() const {
+  if (!factorised_) throw std::logic_error("ResponseWorkspace::lu before full(), force() or impedance()");
+  if (!lu_current_) {
+    Eigen::MatrixXcd z(seen_stiffness_.rows(), seen_stiffness_.cols());
+    z.real() = seen_stiffness_ - omega_ * omega_ * seen_inertia_;
+    z.imag() = omega_ * seen_damping_;
+    lu_.compute(z);
+    lu_current_ = true;
+  }
+  return lu_;
 }
 
 Eigen::MatrixXcd transfer_matrix(const LimbModel& model, double frequency_hz, Submodel submodel) {

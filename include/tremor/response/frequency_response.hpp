@@ -12,6 +12,8 @@
 #include <Eigen/LU>
 
 #include <complex>
+#include <cstddef>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,23 @@ Eigen::VectorXcd excitation_gains(const LimbModel& model, double omega_rad_s);
 /// Dynamic stiffness Z(w) = K - w^2 I + j w D, n x n (N m/rad).
 Eigen::MatrixXcd dynamic_stiffness(const LimbModel& model, double omega_rad_s);
 
+namespace detail {
+/// Allocator of cache-line-aligned storage, so that no vector load of the response kernel splits
+/// across two cache lines.
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t alignment{64};
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {}
+  T* allocate(std::size_t count) { return static_cast<T*>(::operator new(count * sizeof(T), alignment)); }
+  void deallocate(T* p, std::size_t count) noexcept { ::operator delete(p, count * sizeof(T), alignment); }
+  template <class U>
+  bool operator==(const CacheLineAllocator<U>&) const noexcept { return true; }
+};
+}  // namespace detail
+
 /// Preallocated storage for repeated evaluation of one model's (or one size's) response.
 /// After full(), force() or impedance(), solve() reuses the factorisation of Z(w) for further
 /// right-hand sides (the derivative dG = -Z^-1 dZ G of the objectives layer needs it).
@@ -71,28 +90,36 @@ class ResponseWorkspace {
   const Eigen::VectorXcd& last_excitation_gains() const { return gains_; }
 
  private:
-  /// 8 doubles, one cache line: the unit of every row operation.
-  struct alignas(64) LaneBlock {
-    double lane[8];
-  };
+  /// Blocks of 8 doubles (one cache line), the unit of every row operation of the kernel.
+  using Blocks = std::vector<double, detail::CacheLineAllocator<double>>;
   enum class RightHandSide { moment_arms_times_gains, moment_arms, identity };
 
   void evaluate(const LimbModel& model, double omega_rad_s, RightHandSide rhs, Eigen::MatrixXcd& out);
-  void reserve(Eigen::Index dofs, Eigen::Index rhs_columns);
+  /// Lays the model's matrices out by rows in blocks and remembers them.
+  void refresh_model_layout(const LimbModel& model);
 
-  Eigen::Index dofs_ = 0;         ///< n
-  Eigen::Index rhs_columns_ = 0;  ///< columns of B in the last evaluation
-  std::size_t z_blocks_ = 0;      ///< blocks per row holding Z (n padded to a multiple of 8)
-  std::size_t row_blocks_ = 0;    ///< blocks per row part (real or imaginary): Z then B
+  // The model's matrices as last seen: to notice a change (a workspace may be handed another or a
+  // modified model on any call) and to rebuild Z for lu().
+  Eigen::MatrixXd seen_stiffness_, seen_inertia_, seen_damping_, seen_moment_arm_;
+  // The same by rows, in blocks padded with zeros.
+  Blocks z_source_rows_;    ///< row i: K, I, D blocks (ceil(n/8) each)
+  Blocks moment_arm_rows_;  ///< row i: M blocks (ceil(m/8))
+  Blocks identity_rows_;    ///< row i: row i of the n x n identity
+  Blocks muscle_lanes_;     ///< t1, t2, C blocks, gathered by every full()
+
+  // The last evaluation; solve() reuses its factorisation.
+  double omega_ = 0;
   bool factorised_ = false;
-  /// Row i: real blocks at [2 i row_blocks_, (2 i + 1) row_blocks_), then its imaginary blocks.
-  /// After the evaluation the Z part of row pivot_rows_[k] is row k of U (zeros left of k) and
-  /// its B part is row k of the solution.
-  std::vector<LaneBlock> rows_;
-  std::vector<LaneBlock> z_copy_;      ///< Z as filled, same layout without B (for lu())
-  std::vector<LaneBlock> rhs_gains_;   ///< real then imaginary blocks of the column scaling
-  std::vector<int> pivot_rows_;        ///< physical row chosen as pivot at step k
-  std::vector<double> lower_;          ///< multipliers: (real, imaginary) of L at [row][step]
+  bool pivot_order_known_ = false;  ///< pivot_rows_ holds the last pivot order, tried first next time
+  std::size_t row_blocks_ = 0;      ///< blocks per row part (real or imaginary): Z then B
+  /// The rows of [Z | B]: storage row s has 8 row_blocks_ real doubles from 16 s row_blocks_, then
+  /// as many imaginary ones. Afterwards storage row storage_rows_[k] holds row k of U in its
+  /// columns >= k (the entries left of k are not used).
+  Blocks rows_;
+  Blocks gain_blocks_;                 ///< real then imaginary blocks of G1's diagonal
+  std::vector<int> pivot_rows_;        ///< row of Z chosen as pivot at step k
+  std::vector<int> storage_rows_;      ///< storage row of step k
+  std::vector<double> lower_;          ///< multipliers: (real, imaginary) of L at [storage row][step]
   std::vector<double> pivot_inverse_;  ///< (real, imaginary) of 1 / U(k, k)
   Eigen::VectorXcd gains_;
   mutable Eigen::PartialPivLU<Eigen::MatrixXcd> lu_;

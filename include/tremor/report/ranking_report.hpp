@@ -1,0 +1,34 @@
+// Outputs of `tremor optimise`: ranking.json, ranking.csv, ranking.md and its figures.
+//
+// ranking.json (format "tremor-ranking/1"): name, model, postures, objective {phases,
+// aggregation, frequencies_hz, outputs, weights}, constraints, optimiser, baseline_objective,
+// baseline_output_tremor, output_names, placements (best first), each with: rank, label,
+// interventions [{kind, where, variables [{name, unit, value, lower, upper}]}], objective,
+// reduction_percent, output_reduction_percent (per objective output), status, message,
+// evaluations, starts, constraint_margin, tightest_constraint, added_mass_kg, weakness_N,
+// harmful, worst_increase_percent. Nothing time-dependent is in it: the same problem and seed
+// give the same file.
+#pragma once
+
+#include "tremor/io/intervention_problem.hpp"
+#include "tremor/optimise/placement_search.hpp"
+#include "tremor/report/files.hpp"
+
+#include <string>
+
+namespace tremor {
+
+std::string ranking_json(const InterventionProblem& problem, const SearchResult& result);
+std::string ranking_csv(const SearchResult& result);
+
+struct RankingReportOptions {
+  bool plots = true;
+  std::string gnuplot = "gnuplot";
+  std::size_t table_rows = 25;  ///< placements listed in ranking.md (all are in the CSV and JSON)
+};
+
+/// Writes ranking.json, ranking.csv, ranking.md, tremor_band.csv, reduction.csv and the figures.
+void write_ranking_report(const InterventionProblem& problem, const SearchResult& result, const ResultsFolder& folder,
+                          const RankingReportOptions& options);
+
+}  // namespace tremor

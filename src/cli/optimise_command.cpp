@@ -1,0 +1,93 @@
+// `tremor optimise`: where to intervene and how much, ranked.
+#include "cli_common.hpp"
+
+#include "tremor/io/intervention_problem.hpp"
+#include "tremor/optimise/placement_search.hpp"
+#include "tremor/report/ranking_report.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+namespace tremor::cli {
+
+Command add_optimise(CLI::App& app) {
+  struct Opts {
+    std::string problem, out, gnuplot = "gnuplot", library, algorithm;
+    bool force = false, no_plots = false, quiet = false;
+    int threads = 0;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand(
+      "optimise",
+      "Search where to intervene and how much: enumerate the placements of the problem's candidate devices\n"
+      "(within the device limits), optimise the amounts of each with NLopt or Ipopt, and rank them.\n"
+      "Writes ranking.md, ranking.csv, ranking.json and figures into the results folder.");
+  sub->alias("optimize");
+  sub->add_option("problem", o->problem, "Intervention problem JSON with \"candidates\" and \"search\" (problems/default.json, ...)")->required();
+  sub->add_option("--out", o->out, "Results folder to create (default results/<problem name>)");
+  sub->add_flag("--force", o->force, "Replace the results folder if it exists");
+  sub->add_flag("--no-plots", o->no_plots, "Skip the figures (everything else is written)");
+  sub->add_option("--gnuplot", o->gnuplot, "gnuplot executable")->capture_default_str();
+  sub->add_option("--library", o->library, "Override the problem's optimiser library: nlopt or ipopt");
+  sub->add_option("--algorithm", o->algorithm, "Override the NLopt algorithm (LD_SLSQP, LD_MMA, LN_COBYLA, LN_BOBYQA, GN_DIRECT_L, ...)");
+  sub->add_option("--threads", o->threads, "Placements optimised at once (default: the problem's, 2)")->check(CLI::Range(1, 64));
+  sub->add_flag("--quiet", o->quiet, "No progress on stderr");
+  return {sub, [o]() {
+            const auto start = std::chrono::steady_clock::now();
+            InterventionProblem problem = load_intervention_problem(o->problem);
+            if (!problem.search)
+              throw InputError(o->problem, "/candidates", "a list of candidate interventions for optimise", "none");
+            if (!o->library.empty()) {
+              if (o->library != "nlopt" && o->library != "ipopt") throw UsageError("--library: expected nlopt or ipopt, found '" + o->library + "'");
+              problem.search->optimiser.library = o->library;
+            }
+            if (!o->algorithm.empty()) problem.search->optimiser.algorithm = o->algorithm;
+            if (o->threads > 0) problem.search->threads = o->threads;
+            const std::string out = o->out.empty() ? "results/" + problem.name : o->out;
+            ResultsFolder folder(out, o->force);
+            SearchInputs in;
+            in.models.push_back(&problem.model);
+            if (!problem.postures.empty()) {
+              in.models.clear();
+              for (const auto& p : problem.postures) in.models.push_back(&p.model);
+            }
+            in.worst_case = problem.posture_combination == PostureCombination::worst;
+            in.objective = problem.objective;
+            in.constraints = problem.constraints;
+            in.search = *problem.search;
+            auto last = std::chrono::steady_clock::now();
+            const auto progress_cb = [&](std::size_t done, std::size_t total) {
+              if (o->quiet) return;
+              const auto now = std::chrono::steady_clock::now();
+              const double elapsed = std::chrono::duration<double>(now - start).count();
+              // Progress only for runs over a second, at most a few lines a second.
+              if ((elapsed > 1.0 && std::chrono::duration<double>(now - last).count() > 0.25) || (done == total && elapsed > 1.0)) {
+                last = now;
+                char line[128];
+                std::snprintf(line, sizeof line, "optimise: %zu of %zu placements (%.1f s)", done, total, elapsed);
+                progress(line);
+              }
+            };
+            const SearchResult result = search_placements(in, progress_cb);
+            RankingReportOptions ro;
+            ro.plots = !o->no_plots;
+            ro.gnuplot = o->gnuplot;
+            write_ranking_report(problem, result, folder, ro);
+            folder.commit();
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            if (!o->quiet) {
+              std::cerr << "\n";
+              const PlacementResult* best = nullptr;
+              for (const auto& p : result.placements)
+                if (!p.harmful) { best = &p; break; }
+              if (best)
+                std::cerr << "optimise: best " << best->label << ", objective reduced by " << best->reduction_percent << "%\n";
+              std::cerr << "optimise: " << result.placements.size() << " placements, " << result.evaluations << " evaluations, wrote "
+                        << folder.target().string() << " in " << seconds << " s\n";
+            }
+            return 0;
+          }};
+}
+
+}  // namespace tremor::cli

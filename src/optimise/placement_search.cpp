@@ -1,0 +1,288 @@
+#include "tremor/optimise/placement_search.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <random>
+#include <thread>
+
+namespace tremor {
+
+std::string Placement::label(const SearchSpec& spec) const {
+  std::string out;
+  for (const auto& d : devices) {
+    std::string places;
+    for (const auto& p : d.places) places += (places.empty() ? "" : ",") + p;
+    out += (out.empty() ? "" : " + ") + spec.candidates[d.candidate].name + "@" + places;
+  }
+  return out;
+}
+
+namespace {
+
+// All subsets of {0..n-1} of size 1..k, in lexicographic order by size then members.
+std::vector<std::vector<std::size_t>> subsets(std::size_t n, std::size_t k) {
+  std::vector<std::vector<std::size_t>> out;
+  std::vector<std::size_t> current;
+  std::function<void(std::size_t, std::size_t)> rec = [&](std::size_t start, std::size_t size) {
+    if (current.size() == size) {
+      out.push_back(current);
+      return;
+    }
+    for (std::size_t i = start; i < n; ++i) {
+      current.push_back(i);
+      rec(i + 1, size);
+      current.pop_back();
+    }
+  };
+  for (std::size_t size = 1; size <= std::min(n, k); ++size) rec(0, size);
+  return out;
+}
+
+}  // namespace
+
+std::vector<Placement> enumerate_placements(const SearchSpec& spec) {
+  // Options per candidate: its place sets.
+  std::vector<std::vector<std::vector<std::string>>> options;
+  for (const auto& c : spec.candidates) {
+    std::vector<std::vector<std::string>> o;
+    const std::size_t k = c.kind == InterventionKind::muscle_gain ? static_cast<std::size_t>(c.max_places) : 1;
+    for (const auto& s : subsets(c.places.size(), k)) {
+      std::vector<std::string> places;
+      for (auto i : s) places.push_back(c.places[i]);
+      o.push_back(places);
+    }
+    options.push_back(o);
+  }
+  std::vector<Placement> out;
+  for (const auto& chosen : subsets(spec.candidates.size(), static_cast<std::size_t>(spec.max_devices))) {
+    // Cartesian product of the chosen candidates' options.
+    std::vector<std::size_t> idx(chosen.size(), 0);
+    while (true) {
+      Placement p;
+      for (std::size_t d = 0; d < chosen.size(); ++d) p.devices.push_back({chosen[d], options[chosen[d]][idx[d]]});
+      out.push_back(p);
+      std::size_t d = chosen.size();
+      while (d > 0) {
+        --d;
+        if (++idx[d] < options[chosen[d]].size()) break;
+        idx[d] = 0;
+        if (d == 0) { d = chosen.size() + 1; break; }
+      }
+      if (d == chosen.size() + 1) break;
+    }
+  }
+  return out;
+}
+
+Design design_of(const SearchSpec& spec, const Placement& placement) {
+  Design design;
+  for (const auto& d : placement.devices) {
+    const Candidate& c = spec.candidates[d.candidate];
+    for (const auto& place : d.places) {
+      Intervention iv;
+      iv.kind = c.kind;
+      iv.where = place;
+      iv.radius_of_gyration_m = c.radius_of_gyration_m;
+      iv.variables = c.variables;
+      for (auto& v : iv.variables) v.value = v.lower;
+      design.interventions.push_back(iv);
+    }
+  }
+  return design;
+}
+
+PostureSetEvaluator::PostureSetEvaluator(const std::vector<const LimbModel*>& models, const Design& design,
+                                         const TremorObjectiveSpec& objective, const ConstraintSpec& constraints, bool worst_case)
+    : worst_(worst_case) {
+  if (models.empty()) throw std::invalid_argument("no model to evaluate");
+  for (const LimbModel* m : models) {
+    evaluators_.emplace_back(DesignMap(*m, design), objective, constraints);
+    constraint_count_ += evaluators_.back().constraint_count();
+  }
+  lower_ = design.lower_bounds();
+  upper_ = design.upper_bounds();
+}
+
+double PostureSetEvaluator::objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const {
+  if (evaluators_.size() == 1) return evaluators_.front().objective(x, gradient);
+  double total = 0, worst = -std::numeric_limits<double>::infinity();
+  Eigen::VectorXd g, sum_g = Eigen::VectorXd::Zero(x.size()), worst_g;
+  for (const auto& ev : evaluators_) {
+    const double v = ev.objective(x, gradient ? &g : nullptr);
+    total += v;
+    if (gradient) sum_g += g;
+    if (v > worst) {
+      worst = v;
+      if (gradient) worst_g = g;
+    }
+  }
+  const auto count = static_cast<double>(evaluators_.size());
+  if (gradient) *gradient = worst_ ? worst_g : Eigen::VectorXd(sum_g / count);
+  return worst_ ? worst : total / count;
+}
+
+void PostureSetEvaluator::constraints(const Eigen::VectorXd& x, Eigen::VectorXd& values, Eigen::MatrixXd* jacobian) const {
+  values.resize(constraint_count_);
+  if (jacobian) jacobian->resize(constraint_count_, x.size());
+  Eigen::Index row = 0;
+  for (const auto& ev : evaluators_) {
+    const ConstraintValues c = ev.constraints(x, jacobian != nullptr);
+    const Eigen::Index k = c.values.size();
+    values.segment(row, k) = c.values;
+    if (jacobian) jacobian->middleRows(row, k) = c.jacobian;
+    row += k;
+  }
+}
+
+std::vector<std::string> PostureSetEvaluator::constraint_names() const {
+  std::vector<std::string> out;
+  const Eigen::VectorXd x = Eigen::VectorXd::Zero(lower_.size());
+  for (const auto& ev : evaluators_) {
+    const ConstraintValues c = ev.constraints(lower_);
+    for (const auto& n : c.names) out.push_back(evaluators_.size() > 1 ? ev.map().base().name + ": " + n : n);
+  }
+  return out;
+}
+
+OptimisationProblem PostureSetEvaluator::problem(const Eigen::VectorXd& start) const {
+  OptimisationProblem p;
+  p.lower = lower_;
+  p.upper = upper_;
+  p.start = start;
+  p.objective = [this](const Eigen::VectorXd& x, Eigen::VectorXd* g) { return objective(x, g); };
+  p.constraint_count = constraint_count_;
+  if (constraint_count_ > 0)
+    p.constraints = [this](const Eigen::VectorXd& x, Eigen::VectorXd& c, Eigen::MatrixXd* j) { constraints(x, c, j); };
+  return p;
+}
+
+namespace {
+
+Eigen::VectorXd mean_output_tremor(const std::vector<const LimbModel*>& models, const std::vector<DesignEvaluator>& evs,
+                                   const Eigen::VectorXd& x) {
+  Eigen::VectorXd sum;
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const LimbModel m = evs[i].map().apply(x);
+    const Eigen::MatrixXd t = tremor_per_output(m, evs[i].spec(), evs[i].spec().frequencies_hz);
+    const Eigen::VectorXd mean = t.rowwise().mean();
+    sum = sum.size() ? Eigen::VectorXd(sum + mean) : mean;
+  }
+  return sum / static_cast<double>(models.size());
+}
+
+}  // namespace
+
+PlacementResult optimise_placement(const SearchInputs& in, const Placement& placement, std::size_t index, double baseline) {
+  PlacementResult r;
+  r.placement = placement;
+  r.label = placement.label(in.search);
+  r.design = design_of(in.search, placement);
+  const PostureSetEvaluator ev(in.models, r.design, in.objective, in.constraints, in.worst_case);
+  const Eigen::VectorXd lower = r.design.lower_bounds(), upper = r.design.upper_bounds();
+  const Eigen::Index n = lower.size();
+  // Deterministic starts: the lower bounds (no intervention), then uniform draws seeded by the
+  // problem's seed and the placement's index, so threads do not change the answer.
+  std::mt19937_64 rng(in.search.seed * 1000003ULL + index);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  bool have = false;
+  for (int s = 0; s < in.search.multistart; ++s) {
+    Eigen::VectorXd start = lower;
+    if (s > 0)
+      for (Eigen::Index j = 0; j < n; ++j) start(j) = lower(j) + unit(rng) * (upper(j) - lower(j));
+    const OptimiserResult o = minimise(ev.problem(start), in.search.optimiser);
+    r.evaluations += o.evaluations;
+    ++r.starts;
+    const bool feasible = ev.constraint_count() == 0 || o.max_constraint <= 1e-6;
+    const bool ok = usable(o.status) && feasible;
+    const bool best_ok = have && usable(r.optimiser.status) && (ev.constraint_count() == 0 || r.optimiser.max_constraint <= 1e-6);
+    if (!have || (ok && (!best_ok || o.objective < r.optimiser.objective))) {
+      r.optimiser = o;
+      have = true;
+    }
+  }
+  const Eigen::VectorXd x = r.optimiser.x;
+  std::size_t j = 0;
+  for (auto& iv : r.design.interventions)
+    for (auto& v : iv.variables) v.value = x(static_cast<Eigen::Index>(j++));
+  r.objective = r.optimiser.objective;
+  r.reduction_percent = 100.0 * (1.0 - r.objective / baseline);
+  r.output_tremor = mean_output_tremor(in.models, ev.evaluators(), x);
+  r.constraint_margin = std::numeric_limits<double>::infinity();
+  if (ev.constraint_count() > 0) {
+    Eigen::VectorXd c;
+    ev.constraints(x, c, nullptr);
+    Eigen::Index worst = 0;
+    r.constraint_margin = -c.maxCoeff(&worst);
+    r.tightest_constraint = ev.constraint_names()[static_cast<std::size_t>(worst)];
+  }
+  const DesignMap& map = ev.evaluators().front().map();
+  r.added_mass_kg = map.added_mass_kg(x);
+  r.weakness_n = map.weakness_n(x);
+  // Harmful: no amount helps. Probe 10%, 50% and 100% of the range.
+  double worst_increase = 0;
+  bool all_worse = true;
+  for (double fraction : {0.1, 0.5, 1.0}) {
+    const Eigen::VectorXd probe = lower + fraction * (upper - lower);
+    const double v = ev.objective(probe);
+    worst_increase = std::max(worst_increase, 100.0 * (v / baseline - 1.0));
+    all_worse = all_worse && v > baseline * (1 + 1e-9);
+  }
+  r.worst_increase_percent = worst_increase;
+  r.harmful = all_worse && r.reduction_percent <= 1e-6;
+  return r;
+}
+
+SearchResult search_placements(const SearchInputs& in, const std::function<void(std::size_t, std::size_t)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  SearchResult out;
+  const std::vector<Placement> placements = enumerate_placements(in.search);
+  {
+    const Design none;
+    const PostureSetEvaluator base(in.models, none, in.objective, {}, in.worst_case);
+    out.baseline_objective = base.objective(Eigen::VectorXd());
+    out.baseline_output_tremor = mean_output_tremor(in.models, base.evaluators(), Eigen::VectorXd());
+    out.output_names = base.evaluators().front().spec().output_names;
+  }
+  std::vector<PlacementResult> results(placements.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex progress_mutex;
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&]() {
+    while (true) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= placements.size()) return;
+      try {
+        results[i] = optimise_placement(in, placements[i], i, out.baseline_objective);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+      const std::size_t d = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(d, placements.size());
+      }
+    }
+  };
+  const int threads = std::max(1, std::min<int>(in.search.threads, static_cast<int>(placements.size())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  for (auto& r : results) {
+    r.output_reduction_percent = 100.0 * (1.0 - r.output_tremor.array() / out.baseline_output_tremor.array());
+    out.evaluations += r.evaluations;
+  }
+  std::stable_sort(results.begin(), results.end(), [](const PlacementResult& a, const PlacementResult& b) { return a.objective < b.objective; });
+  out.placements = std::move(results);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace tremor

@@ -1,0 +1,97 @@
+// Private to the report layer: the pieces of report.md for `tremor analyse`. Each analysis that
+// was run becomes a Section: Markdown prose and tables, figures (gnuplot, with captions) and the
+// CSV files behind them. Every claim in the prose is computed from the StudyResult.
+#pragma once
+
+#include "tremor/analysis/study.hpp"
+#include "tremor/report/plot.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tremor::report_detail {
+
+struct DataFile {
+  std::string name;         ///< file name in the results folder
+  std::string content;      ///< CSV text
+  std::string description;  ///< columns and units, one sentence
+};
+
+struct ReportFigure {
+  Figure figure;        ///< figure.name is the file stem (fig_<name>)
+  std::string title;    ///< short, for the image's alt text
+  std::string caption;  ///< what to read from it (without "Figure N.")
+};
+
+/// One Markdown chunk, or a figure placed there.
+struct Block {
+  std::string markdown;
+  std::optional<ReportFigure> figure;
+};
+
+struct Section {
+  std::string title;  ///< heading without number
+  std::vector<Block> blocks;
+  std::vector<DataFile> data;
+  void text(const std::string& markdown) { blocks.push_back({markdown, std::nullopt}); }
+  void add_figure(ReportFigure f) { blocks.push_back({"", std::move(f)}); }
+  void add_data(std::string name, std::string content, std::string description) {
+    data.push_back({std::move(name), std::move(content), std::move(description)});
+  }
+};
+
+/// What every section needs to know about the study.
+struct Context {
+  const StudyResult& r;
+  bool torque = false;          ///< torque input (Davidson & Charles 2017) instead of muscle activity
+  std::size_t n = 0, p = 0;     ///< DOF and inputs
+  std::string input_word;       ///< "muscle" or "torque input"
+  std::string inputs_word;      ///< "muscles" or "torque inputs"
+  std::string input_unit;       ///< "a.u." or "N m"
+  std::string mag_unit;         ///< "mrad/a.u." or "mrad/(N m)"
+  std::string mag_unit_si;      ///< "rad/a.u." or "rad/(N m)"
+  std::vector<std::string> dof_colours, input_colours;
+  /// "TRIlong→WFE" (input, then DOF).
+  std::string pair(std::size_t input, std::size_t dof) const;
+  /// Index of a name in r.inputs / r.dofs, or npos.
+  std::size_t input_index(const std::string& name) const;
+  std::size_t dof_index(const std::string& name) const;
+  /// Indices of options.distal_dofs that name DOF of the model.
+  std::vector<std::size_t> distal() const;
+};
+Context make_context(const StudyResult& r);
+
+// ---- text ------------------------------------------------------------------------------------
+
+/// `digits` significant digits in fixed notation for 1e-3 <= |v| < 1e6, else scientific; "–" for
+/// NaN, "∞" for infinity.
+std::string sig(double v, int digits = 3);
+std::string fixed(double v, int decimals);
+/// Up to 4 significant digits, no trailing zeros ("5", "0.11", "12.25"): settings and frequencies.
+std::string plain(double v);
+std::string percent(double fraction, int decimals = 1);
+std::string join(const std::vector<std::string>& items, const std::string& separator = ", ");
+/// "a", "a and b", "a, b and c".
+std::string join_and(const std::vector<std::string>& items);
+std::string md_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
+/// CSV-safe label for a data column gnuplot reads (commas become semicolons).
+std::string csv_label(const std::string& label);
+/// Plural helper: "1 curve", "3 curves".
+std::string count_of(std::size_t count, const std::string& singular, const std::string& plural);
+/// Columns for a grid of `panels` panels about 1.6 times wider than tall overall.
+int grid_columns(std::size_t panels, double aspect = 1.6);
+
+// ---- the sections, each empty when its analysis was not run --------------------------------
+
+std::optional<Section> time_domain_section(const Context& c);
+std::optional<Section> impulse_section(const Context& c);
+std::optional<Section> magnitude_section(const Context& c);
+std::optional<Section> phasor_section(const Context& c);
+std::optional<Section> magnitude_table_section(const Context& c);
+std::optional<Section> top_contributors_section(const Context& c);
+std::optional<Section> coupling_section(const Context& c);
+std::optional<Section> sensitivity_section(const Context& c);
+std::optional<Section> principles_section(const Context& c);
+
+}  // namespace tremor::report_detail
