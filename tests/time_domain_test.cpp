@@ -133,8 +133,8 @@ TEST_CASE("1-DOF impulse settling time equals the last 2% band crossing of the c
   const double settle = bisect([&](double t) { return std::abs(cf.impulse(t)) - band; }, t_last, t_last + fine);
   INFO("closed-form settling time " << std::setprecision(12) << settle << " s, library " << ir.settling_time_s(0, 0) << " s");
   CHECK(settle > 1.0);
-  // Sampling at 1 ms with linear interpolation: agreement to a few microseconds.
-  CHECK(ir.settling_time_s(0, 0) == Approx(settle).margin(5e-6));
+  // Sampling at 1 ms with linear interpolation: dt^2 w / 8 ~ 2e-6 s (observed 0.9e-6 s).
+  CHECK(ir.settling_time_s(0, 0) == Approx(settle).margin(3e-6));
 }
 
 TEST_CASE("settling_time of an exponential is tau ln(1/fraction)", "[time]") {
@@ -172,8 +172,8 @@ TEST_CASE("settling_time of a damped sinusoid equals its last band crossing", "[
   const double expected = bisect([&](double s) { return std::abs(y(s)) - band; }, t_ext, t_zero);
   INFO("expected " << expected << " s (envelope alone: " << std::log(50.0) / sigma << " s)");
   CHECK(expected < std::log(50.0) / sigma);  // the crossing precedes the envelope's
-  // Linear interpolation near the crossing: slope ~ w e^{-sigma t}, error ~ dt^2 w / 8.
-  CHECK(settling_time(t, ys, 0.0) == Approx(expected).margin(1e-6));
+  // Linear interpolation near the crossing errs by about dt^2 w / 8 = 2.4e-8 s.
+  CHECK(settling_time(t, ys, 0.0) == Approx(expected).margin(5e-8));
 }
 
 TEST_CASE("settling_time: too short a record, a flat record, edge cases", "[time]") {

@@ -6,6 +6,7 @@
 #include "tremor/report/intervention_report.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -117,8 +118,7 @@ Command add_sweep(CLI::App& app) {
   sub->add_option("--scales", o->scales,
                   "Multiples of each DOF's own diagonal value (and of the reference mass) to add, replacing the\n"
                   "problem's sweep.scales; comma-separated, each positive (for example 0.25,1,4)")
-      ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->delimiter(',');
   sub->add_option("--band", o->band, "Frequencies LO:HI:STEP in Hz, replacing the problem's sweep.band_hz (for example 4:12:0.5)");
   sub->add_flag("--no-hand-mass", o->no_hand_mass, "Leave out the hand mass even when the model has a hand Jacobian");
   return {sub, [o]() {
@@ -126,6 +126,10 @@ Command add_sweep(CLI::App& app) {
             auto say = [&](const std::string& line) {
               if (!o->quiet) progress("sweep: " + line);
             };
+            for (double x : o->scales)
+              if (!(x > 0 && std::isfinite(x)))
+                throw UsageError("--scales: expected positive multiples of the own diagonal values (for example 0.25,1,4), found " +
+                                 format_number(x));
             std::vector<double> band;
             if (!o->band.empty()) band = parse_band(o->band);
             say("reading " + o->problem);

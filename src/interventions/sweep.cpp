@@ -12,6 +12,7 @@ SweepResult run_sweep(const LimbModel& model, const TremorObjectiveSpec& objecti
   const TremorObjectiveSpec obj = resolve(objective, model);
   TremorObjectiveSpec per_dof = obj;  // tremor measured at every DOF, whatever the objective's output
   per_dof.hand_output = false;
+  per_dof.output_weights.resize(0);  // the objective's weights may be the hand's three axes
   per_dof = resolve(per_dof, model);
   r.baseline_tremor = tremor_per_output(model, per_dof, r.frequencies_hz);
   const Design empty;

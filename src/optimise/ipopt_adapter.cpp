@@ -208,6 +208,8 @@ OptimiserResult minimise_ipopt(const OptimisationProblem& p, const OptimiserSpec
   app->Options()->SetNumericValue("constr_viol_tol", spec.constraint_tolerance);
   app->Options()->SetIntegerValue("max_iter", spec.max_evaluations);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
+  // No relaxation of bounds and constraints: a budget or a dose cap is met exactly, not to 1e-8.
+  app->Options()->SetNumericValue("bound_relax_factor", 0.0);
   if (!spec.verbose) app->Options()->SetStringValue("suppress_all_output", "yes");
   Ipopt::ApplicationReturnStatus status = app->Initialize();
   if (status != Ipopt::Solve_Succeeded) {

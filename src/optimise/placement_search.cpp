@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
+#include <string>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -162,6 +164,12 @@ OptimisationProblem PostureSetEvaluator::problem(const Eigen::VectorXd& start) c
 
 namespace {
 
+std::string format_significant(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*e", digits - 1, v);
+  return buf;
+}
+
 Eigen::VectorXd mean_output_tremor(const std::vector<const LimbModel*>& models, const std::vector<DesignEvaluator>& evs,
                                    const Eigen::VectorXd& x) {
   Eigen::VectorXd sum;
@@ -204,7 +212,17 @@ PlacementResult optimise_placement(const SearchInputs& in, const Placement& plac
       have = true;
     }
   }
-  const Eigen::VectorXd x = r.optimiser.x;
+  // Snap amounts within round-off of a bound onto it (1e-9 of the range), so a report says 0, not 8e-16.
+  Eigen::VectorXd x = r.optimiser.x;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double tol = 1e-9 * (upper(k) - lower(k));
+    if (x(k) - lower(k) < tol) x(k) = lower(k);
+    if (upper(k) - x(k) < tol) x(k) = upper(k);
+  }
+  if (x != r.optimiser.x) {
+    r.optimiser.x = x;
+    r.optimiser.objective = ev.objective(x);
+  }
   std::size_t j = 0;
   for (auto& iv : r.design.interventions)
     for (auto& v : iv.variables) v.value = x(static_cast<Eigen::Index>(j++));
@@ -279,7 +297,16 @@ SearchResult search_placements(const SearchInputs& in, const std::function<void(
     r.output_reduction_percent = 100.0 * (1.0 - r.output_tremor.array() / out.baseline_output_tremor.array());
     out.evaluations += r.evaluations;
   }
-  std::stable_sort(results.begin(), results.end(), [](const PlacementResult& a, const PlacementResult& b) { return a.objective < b.objective; });
+  // Best first. Objectives equal to 10 significant digits (a third muscle at dose 0, say) rank the
+  // placement with fewer non-zero amounts first; then the enumeration order (stable).
+  auto key = [](const PlacementResult& p) {
+    const double rounded = p.objective == 0 ? 0.0 : std::stod(format_significant(p.objective, 10));
+    long active = 0;
+    for (const auto& iv : p.design.interventions)
+      for (const auto& v : iv.variables) active += v.value != v.lower;
+    return std::make_pair(rounded, active);
+  };
+  std::stable_sort(results.begin(), results.end(), [&](const PlacementResult& a, const PlacementResult& b) { return key(a) < key(b); });
   out.placements = std::move(results);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

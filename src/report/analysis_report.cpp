@@ -38,6 +38,26 @@ std::vector<std::size_t> Context::distal() const {
   return out;
 }
 
+std::vector<std::size_t> Context::forearm() const {
+  std::vector<std::size_t> out;
+  if (torque) return out;
+  for (const auto& m : r.options.forearm_muscles)
+    if (const std::size_t k = input_index(m); k != std::string::npos) out.push_back(k);
+  return out;
+}
+
+std::vector<std::string> Context::dof_names(const std::vector<std::size_t>& indices) const {
+  std::vector<std::string> out;
+  for (auto i : indices) out.push_back(r.dofs[i]);
+  return out;
+}
+
+std::vector<std::string> Context::input_names(const std::vector<std::size_t>& indices) const {
+  std::vector<std::string> out;
+  for (auto k : indices) out.push_back(r.inputs[k]);
+  return out;
+}
+
 Context make_context(const StudyResult& r) {
   Context c{r, false, 0, 0, {}, {}, {}, {}, {}, {}, {}};
   c.torque = r.options.input == Submodel::impedance;
@@ -50,7 +70,7 @@ Context make_context(const StudyResult& r) {
   c.mag_unit_si = c.torque ? "rad/(N m)" : "rad/a.u.";
   c.dof_colours = palette_colours(Palette::okabe_ito, c.n);
   // Torque inputs are DOF: they keep the DOF colours.
-  c.input_colours = c.torque ? c.dof_colours : palette_colours(c.p <= 7 ? Palette::okabe_ito : Palette::twenty, c.p);
+  c.input_colours = c.torque ? c.dof_colours : palette_colours(Palette::twenty, c.p);
   return c;
 }
 
@@ -214,13 +234,38 @@ std::string asked_section(const Context& c) {
   s << "- **Input:** " << input_description(c) << "\n";
   s << "- **Band:** " << hz(o.band_low_hz) << "–" << hz(o.band_high_hz) << " Hz in steps of " << hz(o.band_step_hz)
     << " Hz; **reference frequency** " << hz(o.reference_frequency_hz) << " Hz (phasors, magnitude table, coupling and sensitivity)\n";
-  if (!o.distal_dofs.empty()) s << "- **Distal DOF:** " << join(o.distal_dofs);
-  if (!c.torque && !o.forearm_muscles.empty()) s << "; **forearm muscles:** " << join(o.forearm_muscles);
-  if (!o.distal_dofs.empty() || (!c.torque && !o.forearm_muscles.empty())) s << "\n";
+  const auto distal = c.dof_names(c.distal()), forearm = c.input_names(c.forearm());
+  std::vector<std::string> groups;
+  if (!distal.empty()) groups.push_back("**Distal DOF:** " + join(distal));
+  if (!forearm.empty()) groups.push_back(std::string(distal.empty() ? "**Forearm muscles:** " : "**forearm muscles:** ") + join(forearm));
+  if (!groups.empty()) s << "- " << join(groups, "; ") << "\n";
   std::vector<std::string> run, skipped;
   for (Analysis a : all_analyses()) {
     const bool wanted = std::find(o.analyses.begin(), o.analyses.end(), a) != o.analyses.end();
     (wanted ? run : skipped).push_back(to_string(a));
+  }
+  auto wanted = [&](Analysis a) { return std::find(o.analyses.begin(), o.analyses.end(), a) != o.analyses.end(); };
+  if (wanted(Analysis::time_domain)) {
+    const PulseTrain& t = o.time_domain_train;
+    const bool width = t.shape == PulseShape::triangle || t.shape == PulseShape::rectangle;
+    s << "- **Time domain:** " << (c.torque ? "torque at " : "activity in ") << o.time_domain_input << ", " << to_string(t.shape)
+      << (width ? " pulses " + plain(1000 * t.width_s) + " ms wide" : std::string(" pulses")) << " at " << plain(t.frequency_hz) << " Hz for "
+      << plain(o.time_domain_duration_s) << " s (step " << plain(1000 * o.time_step_s) << " ms)\n";
+  }
+  if (wanted(Analysis::sensitivity)) {
+    std::vector<std::string> parts;
+    if (!c.torque && !o.time_constants_s.empty()) parts.push_back(count_of(o.time_constants_s.size(), "pair", "pairs") + " of time constants");
+    if (!o.impedance_scales.empty()) {
+      std::vector<std::string> scales;
+      for (double x : o.impedance_scales) scales.push_back(plain(x));
+      parts.push_back("I, D and K scaled by " + join_and(scales));
+    }
+    if (!o.postures.empty()) parts.push_back(count_of(o.postures.size(), "posture", "postures"));
+    if (!o.pulse_widths_s.empty() || !o.pulse_shapes.empty())
+      parts.push_back(count_of(o.pulse_widths_s.size(), "pulse width", "pulse widths") + " and " +
+                      count_of(o.pulse_shapes.size(), "pulse shape", "pulse shapes") + " at " + plain(o.pulse_frequency_hz) + " Hz (" +
+                      std::to_string(o.harmonics) + " harmonics)");
+    if (!parts.empty()) s << "- **Sensitivity:** " << join(parts, "; ") << "\n";
   }
   s << "- **Analyses run:** " << join(run) << (skipped.empty() ? "" : "; not run: " + join(skipped)) << "\n\n";
   return s.str();
@@ -237,7 +282,7 @@ std::string how_to_read(const Context& c, bool plots) {
     << "are summed over inputs, the inputs are taken as uniform and in phase: the paper's bound, since the relative phases "
     << "of tremorogenic inputs are unknown. Every figure draws each DOF in the same colour; each caption says what to read "
     << "from its figure. The CSV files beside this report hold each figure's data in SI units (rad, N, N m, s, Hz); the "
-    << "script fig_<name>.gp redraws fig_<name>.svg and .png from them (`gnuplot fig_<name>.gp` in this folder), and "
+    << "script `fig_<name>.gp` redraws `fig_<name>.svg` and `.png` from them (`gnuplot fig_<name>.gp` in this folder), and "
     << "analysis.json holds all the numbers in one machine-readable file.";
   if (!plots)
     s << "\n\n**Figures were skipped** (plots disabled, e.g. `--no-plots`): the captions, tables, CSV files and gnuplot "
@@ -261,9 +306,9 @@ std::string at_a_glance(const Context& c) {
     const auto& t = *r.table;
     const auto distal = c.distal();
     if (!distal.empty() && std::isfinite(t.distal_dof_share))
-      lines.push_back("at " + hz(t.frequency_hz) + " Hz the distal DOF (" + join(r.options.distal_dofs) + ") carry " +
+      lines.push_back("at " + hz(t.frequency_hz) + " Hz the distal DOF (" + join(c.dof_names(distal)) + ") carry " +
                       percent(t.distal_dof_share) + " of the summed magnitude" +
-                      (std::isfinite(t.forearm_muscle_share)
+                      (std::isfinite(t.forearm_muscle_share) && !c.forearm().empty()
                            ? ", and the forearm muscles contribute " + percent(t.forearm_muscle_share) + " of it"
                            : std::string()));
   }
@@ -335,14 +380,15 @@ void write_analysis_report(const StudyResult& result, const ResultsFolder& folde
     for (const auto& [token, name] : figure_tokens) text = replace_all(text, token, name);
     return text;
   };
-  std::vector<std::string> figure_files;
+  std::vector<Figure> figures;
   for (const auto& s : sections)
     for (const auto& b : s.blocks)
-      if (b.figure) {
-        const RenderedFigure rf = render_figure(b.figure->figure, folder.staging(), plot, options.plots);
-        figure_files.push_back(rf.script);
-        for (const auto& i : rf.images) figure_files.push_back(i);
-      }
+      if (b.figure) figures.push_back(b.figure->figure);
+  std::vector<std::string> figure_files;
+  for (const auto& rf : render_figures(figures, folder.staging(), plot, options.plots)) {
+    figure_files.push_back(rf.script);
+    for (const auto& i : rf.images) figure_files.push_back(i);
+  }
 
   std::ostringstream md;
   const StudyOptions& o = result.options;

@@ -59,6 +59,11 @@ struct Context {
   std::size_t dof_index(const std::string& name) const;
   /// Indices of options.distal_dofs that name DOF of the model.
   std::vector<std::size_t> distal() const;
+  /// Indices of options.forearm_muscles that name inputs of the model (none for torque input).
+  std::vector<std::size_t> forearm() const;
+  /// Names of a list of indices into r.dofs / r.inputs.
+  std::vector<std::string> dof_names(const std::vector<std::size_t>& indices) const;
+  std::vector<std::string> input_names(const std::vector<std::size_t>& indices) const;
 };
 Context make_context(const StudyResult& r);
 

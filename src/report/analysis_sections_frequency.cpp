@@ -21,11 +21,11 @@ std::string hz(double f) {
 
 std::string header_of(const Context& c) { return "DOF \\ " + c.input_word; }
 
-/// The smallest of 1, 2, 2.5, 5 times a power of ten at least v (v > 0).
+/// The smallest of 1, 1.5, 2, 2.5, 3, 4, 5, 6, 8 times a power of ten at least v (v > 0).
 double nice_ceiling(double v) {
   if (!(v > 0) || !std::isfinite(v)) return 1.0;
   const double p = std::pow(10.0, std::floor(std::log10(v)));
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+  for (double m : {1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0})
     if (m * p >= v * (1 - 1e-12)) return m * p;
   return 10 * p;
 }
@@ -69,7 +69,7 @@ std::optional<Section> magnitude_section(const Context& c) {
     rows.push_back(std::move(row));
   }
   s.add_data("magnitude_ratios.csv", csv_table(header, rows),
-             "frequency_hz over the band, then the magnitude ratio <input>-><dof> of every pair (" + c.mag_unit_si + ")");
+             "frequency_hz over the band, then the magnitude ratio `<input>-><dof>` of every pair (" + c.mag_unit_si + ")");
 
   // Per-curve summary.
   std::vector<std::vector<std::string>> curves, res_rows;
@@ -123,11 +123,11 @@ std::optional<Section> magnitude_section(const Context& c) {
   Multiplot m;
   m.rows = rows_n;
   m.columns = cols;
-  const int height = 225 * rows_n + 100;
+  const int height = 225 * rows_n + 105;
   m.left = 0.07;
   m.right = 0.985;
   m.bottom = 50.0 / height;
-  m.top = 1.0 - 50.0 / height;
+  m.top = 1.0 - 58.0 / height;
   m.x_spacing = 0.045;
   m.y_spacing = 55.0 / height;
   const double fref = o.reference_frequency_hz;
@@ -155,7 +155,7 @@ std::optional<Section> magnitude_section(const Context& c) {
   }
   std::vector<std::pair<std::string, std::string>> key;
   for (std::size_t i = 0; i < c.n; ++i) key.emplace_back(c.r.dofs[i], "lines lw 2 lc rgb " + gp_quote(c.dof_colours[i]));
-  if (ref_in_band) key.emplace_back("reference frequency", "lines dt 2 lc rgb \"#888888\"");
+  if (ref_in_band) key.emplace_back(hz(fref) + " Hz", "lines dt 2 lc rgb \"#888888\"");
   m.after = panel_script(legend_panel(key, 0.1, 0.9, 1.0 - 28.0 / height, 1.0, 0));
   ReportFigure f;
   f.figure.name = "fig_magnitude_ratios";
@@ -291,8 +291,8 @@ std::optional<Section> phasor_section(const Context& c) {
     p.settings = colours + "set size ratio -1\nset tics font \",8\"\nset xtics " + format_number(range / 2, 6) + "\nset ytics " +
                  format_number(range / 2, 6) + "\nset format x \"%g\"\nset format y \"%g\"\n"
                  "set xzeroaxis lc rgb \"#999999\"\nset yzeroaxis lc rgb \"#999999\"\nset xlabel offset 0,0.5\nset ylabel offset 1.5,0\n";
-    // Label the arrows longer than 12% of the panel's largest, just beyond their tips.
-    const std::string threshold = format_number(0.12 * largest, 6);
+    // Label the arrows longer than 15% of the panel's largest, just beyond their tips.
+    const std::string threshold = format_number(0.15 * largest, 6);
     p.plots.push_back(gp_quote("phasors.csv") + " using (0):(0):" + re + ":" + im +
                       ":(input_colour[int($0) % |input_colour| + 1]) with vectors head filled size screen 0.009,20 lw 1.6 lc rgb variable notitle");
     p.plots.push_back(gp_quote("phasors.csv") + " using (" + re + "*1.1):(" + im + "*1.1):(" + mag + " > " + threshold +
@@ -311,7 +311,7 @@ std::optional<Section> phasor_section(const Context& c) {
               "'s contribution G_ik for unit input (length: magnitude in " + c.mag_unit + "; angle: phase, counter-clockwise from the "
               "positive real axis), coloured by " + c.input_word + (c.torque ? " (the DOF colours)" : "") +
               ". Read which inputs dominate each DOF and which oppose each other: arrows about 180° apart (typically antagonists) "
-              "cancel when their inputs are in phase. Labels mark arrows longer than 12% of the panel's largest; axes are equal, so "
+              "cancel when their inputs are in phase. Labels mark arrows longer than 15% of the panel's largest; axes are equal, so "
               "angles are true.";
   s.add_figure(std::move(f));
   s.text("Largest contributors per DOF at " + hz(ph.frequency_hz) + " Hz (magnitudes in " + c.mag_unit + ", phases in degrees; "
@@ -383,13 +383,12 @@ std::optional<Section> magnitude_table_section(const Context& c) {
                      c.r.inputs[static_cast<std::size_t>(low_in)] + " (" + sig(1000 * t.column_mean(low_in)) + ").";
   const auto distal = c.distal();
   if (!distal.empty() && std::isfinite(t.distal_dof_share))
-    text += " The " + count_of(distal.size(), "distal DOF", "distal DOF") + " (" + join(c.r.options.distal_dofs) + ") carry " +
+    text += " The " + count_of(distal.size(), "distal DOF", "distal DOF") + " (" + join(c.dof_names(distal)) + ") carry " +
             percent(t.distal_dof_share) + " of the summed magnitude, against " + percent(static_cast<double>(distal.size()) / static_cast<double>(c.n)) +
             " for an even spread over the " + std::to_string(c.n) + " DOF.";
-  if (!c.torque && std::isfinite(t.forearm_muscle_share)) {
-    std::size_t forearm = 0;
-    for (const auto& mname : c.r.options.forearm_muscles) forearm += c.input_index(mname) != std::string::npos;
-    text += " The " + count_of(forearm, "forearm muscle", "forearm muscles") + " (" + join(c.r.options.forearm_muscles) + ") contribute " +
+  if (const auto fa = c.forearm(); !fa.empty() && std::isfinite(t.forearm_muscle_share)) {
+    const std::size_t forearm = fa.size();
+    text += " The " + count_of(forearm, "forearm muscle", "forearm muscles") + " (" + join(c.input_names(fa)) + ") contribute " +
             percent(t.forearm_muscle_share) + " of it (" + percent(static_cast<double>(forearm) / static_cast<double>(c.p)) +
             " for an even share).";
   }
@@ -498,13 +497,9 @@ std::optional<Section> top_contributors_section(const Context& c) {
     std::vector<std::string> out;
     for (std::size_t k = 0; k < names.size(); ++k) {
       std::vector<std::string> seq{v[0][k]};
-      std::string where;
       for (std::size_t f = 1; f < F; ++f)
-        if (v[f][k] != v[f - 1][k]) {
-          seq.push_back(v[f][k]);
-          if (where.empty()) where = " from " + fixed(tc.frequencies_hz[f], 2) + " Hz";
-        }
-      if (seq.size() > 1) out.push_back(names[k] + " (" + join(seq, " → ") + where + ")");
+        if (v[f][k] != v[f - 1][k]) seq.push_back(v[f][k] + " from " + plain(tc.frequencies_hz[f]) + " Hz");
+      if (seq.size() > 1) out.push_back(names[k] + " (" + join(seq, ", then ") + ")");
     }
     return out;
   };
@@ -522,7 +517,7 @@ std::optional<Section> top_contributors_section(const Context& c) {
       all_distal += all;
     }
     text += "At " + std::to_string(all_distal) + " of " + std::to_string(F) + " frequencies every " + c.input_word +
-            "'s largest tremor lies in a distal DOF (" + join(c.r.options.distal_dofs) + "). ";
+            "'s largest tremor lies in a distal DOF (" + join(c.dof_names(distal)) + "). ";
   }
   text += input_changes.empty() ? "Every " + c.input_word + " keeps its largest-tremor DOF across the band. "
                                 : std::to_string(c.p - input_changes.size()) + " of " + std::to_string(c.p) + " " + c.inputs_word +

@@ -96,8 +96,9 @@ std::optional<Section> coupling_section(const Context& c) {
   std::string text = "The default model against two reductions at " + hz(cp.frequency_hz) + " Hz: '" + cp.geometry_only_label +
                      "' keeps only " + b_word + ", and '" + cp.inertia_only_label + "' keeps only " + a_word +
                      ". Where a reduced model still carries tremor to a DOF, the mechanism it keeps can spread tremor there. In " +
-                     percent(cp.inertia_dominant_fraction_spread) + " of the spread pairs (a DOF other than " + own + ") the " + a_word +
-                     " model carries more tremor than the " + b_word + " model, with a median ratio of " + sig(cp.median_ratio_spread) + ".";
+                     percent(cp.inertia_dominant_fraction_spread) + " of the spread pairs (a DOF other than " + own +
+                     ") the model with only " + a_word + " carries more tremor than the model with only " + b_word +
+                     ", with a median ratio of " + sig(cp.median_ratio_spread) + ".";
   const bool inertia_wins = cp.inertia_dominant_fraction_spread > 0.5 && cp.median_ratio_spread > 1.0;
   const bool other_wins = cp.inertia_dominant_fraction_spread < 0.5 && cp.median_ratio_spread < 1.0;
   text += inertia_wins ? " Inertial coupling is therefore the main route by which tremor spreads in this model, " + b_word + " the secondary one."
@@ -243,7 +244,7 @@ std::optional<Section> sensitivity_section(const Context& c) {
       share_hi = std::max(share_hi, v.distal_dof_share);
     }
     text += " **" + std::string(1, static_cast<char>(std::toupper(g.name[0]))) + g.name.substr(1) + "** (" +
-            count_of(g.variants->size(), "variant", "variants") + "): summed magnitudes change by up to " + percent(worst) +
+            count_of(g.variants->size(), "variant", "variants") + "): summed magnitudes change by up to " + percent(worst) + " of the default's" +
             (worst_label.empty() ? "" : " (" + worst_dof + ", " + worst_label + ")") + "; the DOF ranking " +
             (reranked.empty() ? "is the default's in every variant"
                               : "differs from the default's in " + count_of(reranked.size(), "variant", "variants")) +
@@ -398,7 +399,7 @@ std::optional<Section> sensitivity_section(const Context& c) {
                          : " For some trains the output keeps harmonics comparable to the input's (output ratio up to " + sig(out_max, 2) +
                                "), so the fundamental alone does not describe the steady tremor there.";
     if (!pure.empty())
-      ptext += " " + join_and(pure) + (pure.size() == 1 ? " is" : " are") + " a pure sinusoid plus a constant (no harmonics).";
+      ptext += " The " + join_and(pure) + (pure.size() == 1 ? " train is" : " trains are") + " a pure sinusoid plus a constant (no harmonics).";
     s.text(ptext);
     std::vector<std::string> ph{"group", "pulse"};
     for (const auto& d : c.r.dofs) ph.push_back(d);

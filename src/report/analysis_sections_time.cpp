@@ -71,8 +71,25 @@ std::optional<Section> time_domain_section(const Context& c) {
   Section s;
   s.title = "Time-domain progression";
 
-  // Data: every sample up to 1600 rows, else every k-th (the pulses stay visible at 2 ms).
-  const Eigen::Index stride = std::max<Eigen::Index>(1, (T + 1599) / 1600);
+  // Data: at most about 1000 rows; when samples must be skipped, prefer a stride that keeps the
+  // pulses' corners (start, peak, end, period) on the grid.
+  Eigen::Index stride = std::max<Eigen::Index>(1, (T + 999) / 1000);
+  if (stride > 1) {
+    std::vector<double> corners{1.0 / td.train.frequency_hz};
+    if (td.train.shape == PulseShape::triangle) corners.insert(corners.end(), {td.train.width_s / 2, td.train.width_s});
+    if (td.train.shape == PulseShape::rectangle) corners.push_back(td.train.width_s);
+    for (Eigen::Index k = stride; k <= 4 * stride; ++k) {
+      bool fits = true;
+      for (double t : corners) {
+        const double steps = t / (dt * static_cast<double>(k));
+        fits = fits && std::fabs(steps - std::round(steps)) < 1e-6;
+      }
+      if (fits) {
+        stride = k;
+        break;
+      }
+    }
+  }
   const std::string in_col = c.torque ? "input_torque_" + td.input + "_Nm" : "activity_" + td.input + "_au";
   const std::string force_col = "force_" + td.input + "_N";
   std::vector<std::string> header{"time_s", in_col};
@@ -166,7 +183,8 @@ std::optional<Section> time_domain_section(const Context& c) {
 
   // Figure: input, force, torque, then one panel per displacement.
   Multiplot m;
-  const std::size_t panels = (has_force ? 3 : 2) + c.n;
+  // Torque input: the torque panel shows the input itself.
+  const std::size_t panels = (c.torque ? 1 : has_force ? 3 : 2) + c.n;
   m.rows = static_cast<int>(panels);
   m.columns = 1;
   const int height = static_cast<int>(110 * panels + 90);
@@ -188,10 +206,11 @@ std::optional<Section> time_domain_section(const Context& c) {
                  "set autoscale yfix\nset offsets 0,0,graph 0.08,graph 0.08\n";
     return p;
   };
-  {
-    Panel p = panel(c.torque ? "torque in (N m)" : "activity (a.u.)");
+  const std::string panel_title = what + ": " + shape_words(td.train) + " at " + plain(td.train.frequency_hz) + " Hz";
+  if (!c.torque) {
+    Panel p = panel("activity (a.u.)");
     p.plots.push_back(line_clause({"time_domain.csv", "time_s", in_col, "", "#444444", 1, 1, "lines", 1.2}));
-    p.title = what + ": " + shape_words(td.train) + " at " + plain(td.train.frequency_hz) + " Hz";
+    p.title = panel_title;
     m.panels.push_back(p);
   }
   if (has_force) {
@@ -203,7 +222,8 @@ std::optional<Section> time_domain_section(const Context& c) {
     Panel p = panel("torque (N m)");
     for (std::size_t i = 0; i < c.n; ++i)
       p.plots.push_back(line_clause({"time_domain.csv", "time_s", "torque_" + c.r.dofs[i] + "_Nm", c.r.dofs[i], c.dof_colours[i], 1, 1, "lines", 1.2}));
-    p.key = "horizontal at graph 1, graph 1.0 right bottom font \",9\" samplen 1.5 spacing 0.8";
+    p.key = "horizontal at graph 1, graph 1.0 right bottom Left reverse font \",9\" samplen 1.5 spacing 0.8";
+    if (c.torque) p.title = panel_title + "; torque at every DOF";
     m.panels.push_back(p);
   }
   for (std::size_t i = 0; i < c.n; ++i) {
@@ -225,11 +245,12 @@ std::optional<Section> time_domain_section(const Context& c) {
   f.figure.description = "time-domain progression of " + td.input;
   f.title = "time-domain progression of " + td.input;
   f.caption = "Time-domain progression of " + what + " through the model: " +
-              (c.torque ? std::string("the torque input (N m), the torque at every DOF (N m)")
+              (c.torque ? std::string("the torque input at every DOF (N m)")
                         : std::string("activity (a.u.), force (N), torque at every DOF (N m)")) +
-              " and the displacement of each DOF (mrad, one panel per DOF). Read the filtering stage by stage" +
-              (c.torque ? std::string(": ") : ": the sharp pulses become a smooth force, the torque has the force's shape at the " +
-                                                   count_of(torqued.size(), "DOF", "DOF") + " the muscle spans, and ") +
+              " and the displacement of each DOF (mrad, one panel per DOF). " +
+              (c.torque ? "Read how the impedance turns the torque pulses at " + td.input + " into displacements: "
+                        : "Read the filtering stage by stage: the sharp pulses become a smooth force, the torque has the force's shape at the " +
+                              count_of(torqued.size(), "DOF", "DOF") + " the muscle spans, and ") +
               "after the transient every displacement " + (drifting.empty() ? std::string("settles") : std::string("tends")) +
               " to a near-sinusoid at " + plain(td.train.frequency_hz) + " Hz, largest in " + c.r.dofs[static_cast<std::size_t>(top)] +
               (drifting.empty() ? std::string() : " (" + join_and(drifting) + " still drifting at the end)") +
@@ -272,7 +293,7 @@ std::optional<Section> impulse_section(const Context& c) {
 
   // Data: the responses over the plotted window, at most ~500 rows.
   const auto last = std::min<Eigen::Index>(T - 1, static_cast<Eigen::Index>(std::ceil(window / dt - 1e-9)));
-  const Eigen::Index stride = std::max<Eigen::Index>(1, (last + 399) / 400);
+  const Eigen::Index stride = std::max<Eigen::Index>(1, (last + 299) / 300);
   std::vector<std::string> header{"time_s"};
   for (std::size_t k = 0; k < c.p; ++k)
     for (std::size_t i = 0; i < c.n; ++i) header.push_back(c.r.inputs[k] + "->" + c.r.dofs[i]);
@@ -285,7 +306,7 @@ std::optional<Section> impulse_section(const Context& c) {
   }
   const std::string unit_si = c.torque ? "rad per N m s" : "rad per a.u. s";
   s.add_data("impulse_responses.csv", csv_table(header, rows),
-             "time_s, then the response <input>-><dof> of every pair to a unit impulse (" + unit_si + "), over the first " +
+             "time_s, then the response `<input>-><dof>` of every pair to a unit impulse (" + unit_si + "), over the first " +
                  plain(window) + " s of the " + plain(record) + " s record, every " + plain(1000 * dt * static_cast<double>(stride)) +
                  " ms (`tremor impulse` writes the full record at every step)");
   std::vector<std::vector<std::string>> st_rows, md_rows;
@@ -330,7 +351,7 @@ std::optional<Section> impulse_section(const Context& c) {
       }
     const double dm = median(d_values), pm = median(p_values);
     if (std::isfinite(dm) && std::isfinite(pm))
-      text += " The distal DOF (" + join(c.r.options.distal_dofs) + ") settle in a median of " + fixed(dm, 2) + " s, the other DOF in " +
+      text += " The distal DOF (" + join(c.dof_names(distal)) + ") settle in a median of " + fixed(dm, 2) + " s, the other DOF in " +
               fixed(pm, 2) + " s: " +
               (dm < pm ? "responses settle faster distally." : dm > pm ? "here the distal DOF ring longer." : "no difference.");
   }
@@ -342,11 +363,11 @@ std::optional<Section> impulse_section(const Context& c) {
   Multiplot m;
   m.rows = rows_n;
   m.columns = cols;
-  const int height = 225 * rows_n + 100;
+  const int height = 225 * rows_n + 105;
   m.left = 0.065;
   m.right = 0.985;
   m.bottom = 50.0 / height;
-  m.top = 1.0 - 50.0 / height;
+  m.top = 1.0 - 58.0 / height;
   m.x_spacing = 0.05;
   m.y_spacing = 55.0 / height;
   const double tic = window <= 1 ? 0.2 : window <= 2.5 ? 0.5 : window <= 6 ? 1.0 : 2.0;

@@ -235,8 +235,7 @@ std::string ratio_cbtics(double r) {
   for (std::size_t i = 0; i < ticks.size(); ++i) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.3g", ticks[i]);
-    // At the 4 digits of the colour range (plot.cpp), so that the end ticks fall inside it.
-    s += (i ? ", " : "") + gp_quote(buf) + " " + format_number(ticks[i], 4);
+    s += (i ? ", " : "") + gp_quote(buf) + " " + format_number(ticks[i]);
   }
   return s + ")\nset mcbtics default\n";
 }
@@ -256,12 +255,12 @@ Panel ratio_panel(const RatioHeatmap& h) {
   hm.log_colour = true;
   hm.colour_label = "tremor with / without (log scale)";
   hm.label_format = "";
-  hm.colour_min = 1.0 / h.range;
-  hm.colour_max = h.range;
   Panel p = heatmap_panel(hm, h.title);
   p.x.label = h.x_label;
   p.y.label = h.y_label;
-  p.settings += diverging_palette() + ratio_cbtics(h.range);
+  // The range [1/R, R] at full precision, with the end ticks at the same numbers (inside it).
+  p.settings += diverging_palette() + "set cbrange [" + format_number(1.0 / h.range) + ":" + format_number(h.range) + "]\n" +
+                ratio_cbtics(h.range);
   if (!h.colour_box) p.settings += "unset colorbox\n";
   if (h.labels) {
     const std::string threshold = format_number(0.55 * std::log(h.range), 6);
@@ -276,8 +275,9 @@ void render_all(const std::vector<ReportFigure>& figures, const ResultsFolder& f
                 std::vector<std::string>& files) {
   PlotOptions plot;
   plot.gnuplot = options.gnuplot;
-  for (const auto& f : figures) {
-    const RenderedFigure rf = render_figure(f.figure, folder.staging(), plot, options.plots);
+  std::vector<Figure> all;
+  for (const auto& f : figures) all.push_back(f.figure);
+  for (const auto& rf : render_figures(all, folder.staging(), plot, options.plots)) {  // gnuplot in parallel
     files.push_back(rf.script);
     for (const auto& i : rf.images) files.push_back(i);
   }
@@ -325,6 +325,15 @@ double combine(const std::vector<double>& v, PostureCombination how) {
   double s = 0;
   for (double x : v) s += x;
   return s / static_cast<double>(v.size());
+}
+
+/// A ratio with 3 decimals, or more when 3 would show a change as 1.000.
+std::string ratio_text(double v) {
+  for (int decimals = 3; decimals < 7; ++decimals) {
+    const std::string t = fixed(v, decimals);
+    if (std::abs(v - 1) <= ratio_tolerance || t != fixed(1.0, decimals)) return t;
+  }
+  return fixed(v, 7);
 }
 
 double reduction_percent(double before, double after) { return before != 0 ? 100.0 * (1.0 - after / before) : std::nan(""); }
@@ -673,18 +682,31 @@ void write_evaluation_report(const EvaluationResult& r, const ResultsFolder& fol
       p.title = r.dofs[i];
       p.x.label = "frequency (Hz)";
       p.y.label = i % static_cast<std::size_t>(cols) == 0 ? "tremor (mrad)" : "";
-      p.y.range = "[0:*]";
-      LineSeries base{"tremor_spectrum.csv", "frequency_hz", "baseline_" + r.dofs[i], i == 0 ? "baseline" : "", "#999999"};
+      p.y.log = true;
+      p.y.format = "%g";
+      // The legend goes into the grid's empty slot when there is one, else into the first panel.
+      const bool key_here = i == 0 && n % static_cast<std::size_t>(cols) == 0;
+      LineSeries base{"tremor_spectrum.csv", "frequency_hz", "baseline_" + r.dofs[i], key_here ? "baseline" : "", "#999999"};
       base.width = 2.5;
       p.plots.push_back(line_clause(base));
       for (std::size_t k = 0; k < nd; ++k) {
         LineSeries s{"tremor_spectrum.csv", "frequency_hz", "design_" + std::to_string(k + 1) + "_" + r.dofs[i],
-                     i == 0 ? r.designs[k].label : "", colours[k]};
+                     key_here ? r.designs[k].label : "", colours[k]};
         s.dash = k == 0 ? 1 : 2;
         p.plots.push_back(line_clause(s));
       }
-      if (i == 0) p.key = "top right font \",8\"";
+      if (key_here) p.key = "top right font \",8\"";
       m.panels.push_back(p);
+    }
+    if (n % static_cast<std::size_t>(cols) != 0) {
+      Panel legend;
+      legend.settings = "unset border\nunset tics\nunset grid\nset xrange [0:1]\nset yrange [0:1]\n";
+      legend.key = "center center";
+      legend.plots.push_back("NaN with lines lw 2.5 lc rgb \"#999999\" title \"baseline\"");
+      for (std::size_t k = 0; k < nd; ++k)
+        legend.plots.push_back("NaN with lines lw 1.5 dt " + std::to_string(k == 0 ? 1 : 2) + " lc rgb " + gp_quote(colours[k]) +
+                               " title " + gp_quote(r.designs[k].label));
+      m.panels.push_back(legend);
     }
     Figure f;
     f.name = "fig_tremor_spectrum";
@@ -956,8 +978,8 @@ std::string cell_text(const SweepResult& s, const Cell& c) {
 }
 
 std::string cell_evidence(const SweepResult& s, const Cell& c, const std::string& what) {
-  return cell_text(s, c) + " " + what + " the weighted tremor to " + fixed(c.weighted_ratio, 3) + " × at " +
-         hz(s.frequencies_hz[c.frequency]) + " Hz (objective ratio " + fixed(c.objective_ratio, 3) + ")";
+  return cell_text(s, c) + " " + what + " the weighted tremor to " + ratio_text(c.weighted_ratio) + " × at " +
+         hz(s.frequencies_hz[c.frequency]) + " Hz (objective ratio " + ratio_text(c.objective_ratio) + ")";
 }
 
 ordered_json cells_json(const SweepResult& s, const std::vector<Cell>& cells) {
@@ -983,21 +1005,30 @@ struct Principle {
 std::vector<Principle> sweep_principles(const SweepResult& s, const SweepSummary& sum) {
   const std::vector<Cell> up = extreme_cells(s, sum, true), down = extreme_cells(s, sum, false);
   std::vector<Principle> out;
-  const std::vector<std::pair<int, std::vector<std::string>>> groups{{5, {"inertia", "hand_mass"}}, {6, {"damping", "stiffness"}}};
+  const std::vector<std::pair<int, std::vector<std::string>>> groups{{5, {"inertia", "hand_mass"}}, {6, {"stiffness", "damping"}}};
   for (const auto& [id, kinds] : groups) {
     Principle p;
     p.id = id;
     p.statement = id == 5 ? "Adding inertia can decrease or increase tremor: added to the wrong DOF, it increases it."
                           : "Adding viscoelasticity (stiffness, damping) can decrease or increase tremor: added to the wrong DOF, it increases it.";
-    auto in_group = [&](const Cell& c) { return std::find(kinds.begin(), kinds.end(), s.kinds[c.kind]) != kinds.end(); };
-    const auto u = std::find_if(up.begin(), up.end(), in_group);
-    const auto d = std::find_if(down.begin(), down.end(), in_group);
-    p.holds = u != up.end() && d != down.end();
     std::vector<std::string> ev;
-    if (u != up.end()) ev.push_back("largest increase: " + cell_evidence(s, *u, "raises"));
-    else ev.push_back("no added " + join(kinds, " or ") + " raises the weighted tremor at any frequency");
-    if (d != down.end()) ev.push_back("largest decrease: " + cell_evidence(s, *d, "lowers"));
-    else ev.push_back("no added " + join(kinds, " or ") + " lowers the weighted tremor at any frequency");
+    for (const auto& kind : kinds) {
+      const auto k = static_cast<std::size_t>(std::find(s.kinds.begin(), s.kinds.end(), kind) - s.kinds.begin());
+      if (k == s.kinds.size()) continue;
+      auto of_kind = [&](const Cell& c) { return c.kind == k; };
+      const auto nu = static_cast<std::size_t>(std::count_if(up.begin(), up.end(), of_kind));
+      const auto nd = static_cast<std::size_t>(std::count_if(down.begin(), down.end(), of_kind));
+      const std::size_t cells = s.where[k].size() * s.scales.size();
+      const auto u = std::find_if(up.begin(), up.end(), of_kind);
+      const auto d = std::find_if(down.begin(), down.end(), of_kind);
+      if (u != up.end() && d != down.end()) p.holds = true;
+      std::string e = (kind == "hand_mass" ? std::string("a hand mass") : "added " + kind) + " raises the weighted tremor in " +
+                      std::to_string(nu) + " of " + std::to_string(cells) + " cells";
+      if (u != up.end()) e += " (most: " + cell_evidence(s, *u, "raises") + ")";
+      e += " and lowers it in " + std::to_string(nd);
+      if (d != down.end()) e += " (most: " + cell_evidence(s, *d, "lowers") + ")";
+      ev.push_back(e);
+    }
     p.evidence = join(ev, "; ");
     out.push_back(std::move(p));
   }
@@ -1297,24 +1328,20 @@ void write_sweep_report(const SweepResult& s, const InterventionProblem& problem
   md << "# Where adding inertia, damping or stiffness helps and where it hurts: " << problem.name << "\n\n";
   md << "Model **" << problem.model.name << "** (" << problem.model_path << "), problem " << problem.path << ". Written by `tremor sweep`.\n\n";
   if (!problem.description.empty()) md << problem.description << "\n\n";
-  md << "**What was computed.** Each of " << join_and([&] {
-    std::vector<std::string> k;
-    for (const auto& x : s.kinds) k.push_back(x == "hand_mass" ? "a hand mass" : x);
-    return k;
-  }()) << " is added on its own";
+  md << "**What was computed.** Each addition is made on its own";
   if (!joint_kinds.empty())
-    md << ", inertia, damping and stiffness at one DOF at a time, in amounts of " << join_and([&] {
+    md << ": inertia, damping and stiffness at one DOF at a time, in amounts of " << join_and([&] {
       std::vector<std::string> v;
       for (double x : s.scales) v.push_back(format_number(x, 6));
       return v;
     }()) << " times that DOF's own diagonal value of I, D or K";
   if (hand_kind)
-    md << "; the hand mass in " << join_and([&] {
+    md << "; a mass held in the hand of " << join_and([&] {
       std::vector<std::string> v;
       for (std::size_t sc = 0; sc < ns; ++sc) v.push_back(sig(s.amounts[*hand_kind][0][sc]) + " kg");
       return v;
-    }()) << " (the same multiples of " << sig(problem.sweep.reference_mass_kg)
-       << " kg, radius of gyration " << sig(problem.sweep.radius_of_gyration_m * 1000) << " mm)";
+    }()) << " (the same multiples of " << sig(problem.sweep.reference_mass_kg) << " kg; radius of gyration "
+       << sig(problem.sweep.radius_of_gyration_m * 1000) << " mm)";
   md << ". For each, the tremor at every DOF and frequency of " << band_text(s.frequencies_hz)
      << " is divided by the tremor without it: a **ratio above 1 means the addition increases tremor** (red in the figures), "
         "below 1 that it suppresses it (blue).\n\n";
@@ -1348,9 +1375,9 @@ void write_sweep_report(const SweepResult& s, const InterventionProblem& problem
       auto where = [&](const Cell& c) {
         return (s.kinds[k] == "hand_mass" ? sig(s.amounts[k][0][c.scale]) + " kg" : s.where[k][c.where] + " ×" + format_number(s.scales[c.scale], 6));
       };
-      rows.push_back({s.kinds[k], fixed(lo.objective_ratio, 3) + " (" + where(lo) + ")", fixed(hi.objective_ratio, 3) + " (" + where(hi) + ")",
-                      fixed(wlo.weighted_ratio, 3) + " (" + where(wlo) + ", " + hz(s.frequencies_hz[wlo.frequency]) + " Hz)",
-                      fixed(whi.weighted_ratio, 3) + " (" + where(whi) + ", " + hz(s.frequencies_hz[whi.frequency]) + " Hz)"});
+      rows.push_back({s.kinds[k], ratio_text(lo.objective_ratio) + " (" + where(lo) + ")", ratio_text(hi.objective_ratio) + " (" + where(hi) + ")",
+                      ratio_text(wlo.weighted_ratio) + " (" + where(wlo) + ", " + hz(s.frequencies_hz[wlo.frequency]) + " Hz)",
+                      ratio_text(whi.weighted_ratio) + " (" + where(whi) + ", " + hz(s.frequencies_hz[whi.frequency]) + " Hz)"});
     }
     md << "Extremes per kind (the place and multiple in brackets):\n\n";
     md << md_table({"kind", "lowest objective ratio", "highest objective ratio", "lowest weighted ratio", "highest weighted ratio"}, rows)
@@ -1361,8 +1388,8 @@ void write_sweep_report(const SweepResult& s, const InterventionProblem& problem
     for (std::size_t i = 0; i < cells.size() && i < count; ++i) {
       const Cell& c = cells[i];
       rows.push_back({s.kinds[c.kind], s.where[c.kind][c.where], format_number(s.scales[c.scale], 6),
-                      sig(s.amounts[c.kind][c.where][c.scale]) + " " + kind_unit(s.kinds[c.kind]), fixed(c.weighted_ratio, 3),
-                      hz(s.frequencies_hz[c.frequency]), fixed(c.objective_ratio, 3)});
+                      sig(s.amounts[c.kind][c.where][c.scale]) + " " + kind_unit(s.kinds[c.kind]), ratio_text(c.weighted_ratio),
+                      hz(s.frequencies_hz[c.frequency]), ratio_text(c.objective_ratio)});
     }
     return rows;
   };
@@ -1386,11 +1413,11 @@ void write_sweep_report(const SweepResult& s, const InterventionProblem& problem
       for (std::size_t k = 0; k < nk; ++k)
         for (std::size_t sc = 0; sc < ns; ++sc) {
           if (s.kinds[k] == "hand_mass") {
-            row.push_back(w == 0 ? fixed(s.objective_ratio[k][0][sc], 3) + " (hand)" : "");
+            row.push_back(w == 0 ? ratio_text(s.objective_ratio[k][0][sc]) + " (hand)" : "");
             continue;
           }
           const double v = s.objective_ratio[k][w][sc];
-          const std::string t = fixed(v, 3);
+          const std::string t = ratio_text(v);
           row.push_back(v > 1 + ratio_tolerance ? "**" + t + "**" : t);
         }
       rows.push_back(std::move(row));

@@ -40,37 +40,65 @@ std::string read_all(int fd) {
   return s;
 }
 
-/// Runs args[0] (looked up on PATH) with `args` in `cwd`, stdin from /dev/null. Standard error
-/// comes back through a pipe, standard output through a temporary file (so that neither can
-/// block the other). A second, close-on-exec pipe reports a failed chdir or exec (its errno).
-ProcessOutcome run_process(const std::vector<std::string>& args, const fs::path& cwd) {
-  ProcessOutcome r;
-  int err_pipe[2], exec_pipe[2];
-  if (::pipe2(err_pipe, O_CLOEXEC) != 0) throw OutputError(std::string("cannot create a pipe: ") + std::strerror(errno));
+/// A started child process; its standard output and error go to temporary files (so that
+/// several can run at once without anyone reading pipes).
+struct RunningProcess {
+  pid_t pid = -1;
+  int out_fd = -1, err_fd = -1;
+  std::string out_path, err_path;
+  int exec_errno = 0;
+};
+
+int temp_file(std::string& path, const char* tag) {
+  std::string t = (fs::temp_directory_path() / (std::string("tremor-gnuplot-") + tag + "-XXXXXX")).string();
+  std::vector<char> buf(t.begin(), t.end());
+  buf.push_back('\0');
+  const int fd = ::mkstemp(buf.data());
+  if (fd < 0) throw OutputError("cannot create a temporary file in " + fs::temp_directory_path().string() + ": " + std::strerror(errno));
+  path = buf.data();
+  return fd;
+}
+
+void discard(RunningProcess& p) {
+  for (int* fd : {&p.out_fd, &p.err_fd})
+    if (*fd >= 0) {
+      ::close(*fd);
+      *fd = -1;
+    }
+  for (const auto& path : {p.out_path, p.err_path})
+    if (!path.empty()) ::unlink(path.c_str());
+}
+
+/// Starts args[0] (looked up on PATH) with `args` in `cwd`, stdin from /dev/null. A close-on-exec
+/// pipe reports a failed chdir or exec (its errno) before this returns.
+RunningProcess start_process(const std::vector<std::string>& args, const fs::path& cwd) {
+  RunningProcess p;
+  p.out_fd = temp_file(p.out_path, "out");
+  p.err_fd = temp_file(p.err_path, "err");
+  int exec_pipe[2];
   if (::pipe2(exec_pipe, O_CLOEXEC) != 0) {
-    ::close(err_pipe[0]);
-    ::close(err_pipe[1]);
-    throw OutputError(std::string("cannot create a pipe: ") + std::strerror(errno));
+    const int e = errno;
+    discard(p);
+    throw OutputError(std::string("cannot create a pipe: ") + std::strerror(e));
   }
-  char out_template[] = "/tmp/tremor-gnuplot-out-XXXXXX";
-  const int out_fd = ::mkstemp(out_template);
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   const std::string dir = cwd.string();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
+  p.pid = ::fork();
+  if (p.pid < 0) {
     const int e = errno;
-    for (int fd : {err_pipe[0], err_pipe[1], exec_pipe[0], exec_pipe[1]}) ::close(fd);
-    if (out_fd >= 0) { ::close(out_fd); ::unlink(out_template); }
+    ::close(exec_pipe[0]);
+    ::close(exec_pipe[1]);
+    discard(p);
     throw OutputError(std::string("cannot start ") + args[0] + ": " + std::strerror(e));
   }
-  if (pid == 0) {
+  if (p.pid == 0) {
     // Child: only async-signal-safe calls from here on.
     const int null_fd = ::open("/dev/null", O_RDONLY);
     if (null_fd >= 0) ::dup2(null_fd, STDIN_FILENO);
-    if (out_fd >= 0) ::dup2(out_fd, STDOUT_FILENO);
-    ::dup2(err_pipe[1], STDERR_FILENO);
+    ::dup2(p.out_fd, STDOUT_FILENO);
+    ::dup2(p.err_fd, STDERR_FILENO);
     int e = 0;
     if (::chdir(dir.c_str()) != 0) {
       e = errno;
@@ -82,28 +110,36 @@ ProcessOutcome run_process(const std::vector<std::string>& args, const fs::path&
     (void)ignored;
     ::_exit(127);
   }
-  ::close(err_pipe[1]);
   ::close(exec_pipe[1]);
   int e = 0;
   ssize_t n;
   do n = ::read(exec_pipe[0], &e, sizeof e);
   while (n < 0 && errno == EINTR);
   ::close(exec_pipe[0]);
-  if (n == static_cast<ssize_t>(sizeof e)) r.exec_errno = e;
-  r.err = read_all(err_pipe[0]);
-  ::close(err_pipe[0]);
+  if (n == static_cast<ssize_t>(sizeof e)) p.exec_errno = e;
+  return p;
+}
+
+/// Waits for a started process and collects its outputs.
+ProcessOutcome finish_process(RunningProcess& p) {
+  ProcessOutcome r;
+  r.exec_errno = p.exec_errno;
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  while (::waitpid(p.pid, &status, 0) < 0 && errno == EINTR) {
   }
   if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
   else if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-  if (out_fd >= 0) {
-    ::lseek(out_fd, 0, SEEK_SET);
-    r.out = read_all(out_fd);
-    ::close(out_fd);
-    ::unlink(out_template);
+  for (auto [fd, text] : {std::pair{p.out_fd, &r.out}, std::pair{p.err_fd, &r.err}}) {
+    ::lseek(fd, 0, SEEK_SET);
+    *text = read_all(fd);
   }
+  discard(p);
   return r;
+}
+
+ProcessOutcome run_process(const std::vector<std::string>& args, const fs::path& cwd) {
+  RunningProcess p = start_process(args, cwd);
+  return finish_process(p);
 }
 
 std::string trimmed(std::string s) {
@@ -130,10 +166,10 @@ const std::vector<std::string>& okabe_ito() {
 }
 
 const std::vector<std::string>& twenty() {
-  // Tableau 10, then five dark colours of Tableau 20b/c, then light ones.
+  // Tableau 10, then five more saturated colours of distinct hue, then light ones.
   static const std::vector<std::string> c{"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
-                                          "#7f7f7f", "#bcbd22", "#17becf", "#393b79", "#637939", "#8c6d31", "#843c39",
-                                          "#7b4173", "#aec7e8", "#ffbb78", "#98df8a", "#ff9896", "#c5b0d5"};
+                                          "#7f7f7f", "#bcbd22", "#17becf", "#393b79", "#637939", "#e7ba52", "#7b4173",
+                                          "#17a589", "#aec7e8", "#ffbb78", "#98df8a", "#ff9896", "#c5b0d5"};
   return c;
 }
 
@@ -186,20 +222,32 @@ std::string figure_script(const Figure& f, const PlotOptions& o) {
   return s.str();
 }
 
-RenderedFigure render_figure(const Figure& f, const fs::path& folder, const PlotOptions& o, bool draw) {
-  if (f.name.empty()) throw OutputError("a figure without a name cannot be rendered");
-  RenderedFigure r;
-  r.script = f.name + ".gp";
-  write_file_atomically(folder / r.script, figure_script(f, o));
-  if (!draw || (!o.svg && !o.png)) return r;
-  for (const auto& d : f.data_files)
-    if (!fs::exists(folder / d)) throw OutputError("cannot draw " + f.name + ": its data file " + (folder / d).string() + " is missing");
+namespace {
+
+std::vector<std::string> image_names(const Figure& f, const PlotOptions& o) {
   std::vector<std::string> images;
   if (o.svg) images.push_back(f.name + ".svg");
   if (o.png) images.push_back(f.name + ".png");
+  return images;
+}
+
+/// Writes the script and checks the data files; returns whether gnuplot has to run.
+bool prepare(const Figure& f, const fs::path& folder, const PlotOptions& o, bool draw, RenderedFigure& r) {
+  if (f.name.empty()) throw OutputError("a figure without a name cannot be rendered");
+  r.script = f.name + ".gp";
+  write_file_atomically(folder / r.script, figure_script(f, o));
+  if (!draw || (!o.svg && !o.png)) return false;
+  for (const auto& d : f.data_files)
+    if (!fs::exists(folder / d)) throw OutputError("cannot draw " + f.name + ": its data file " + (folder / d).string() + " is missing");
   std::error_code ec;
-  for (const auto& i : images) fs::remove(folder / i, ec);
-  const ProcessOutcome p = run_process({o.gnuplot, r.script}, folder);
+  for (const auto& i : image_names(f, o)) fs::remove(folder / i, ec);
+  return true;
+}
+
+/// Checks gnuplot's outcome for one figure; throws OutputError when it failed.
+void conclude(const Figure& f, const fs::path& folder, const PlotOptions& o, const ProcessOutcome& p, RenderedFigure& r) {
+  const auto images = image_names(f, o);
+  std::error_code ec;
   if (p.exec_errno) throw OutputError(cannot_run(o.gnuplot, p.exec_errno));
   if (p.exit_code != 0) {
     for (const auto& i : images) fs::remove(folder / i, ec);
@@ -207,14 +255,57 @@ RenderedFigure render_figure(const Figure& f, const fs::path& folder, const Plot
                       (p.signal ? "signal " + std::to_string(p.signal) : "exit code " + std::to_string(p.exit_code)) +
                       "):\n" + trimmed(p.err));
   }
-  for (const auto& i : images) {
+  for (const auto& i : images)
     if (!fs::exists(folder / i) || fs::file_size(folder / i, ec) == 0)
       throw OutputError("gnuplot ('" + o.gnuplot + "') ran the script " + r.script + " but did not produce " + i +
                         (p.err.empty() ? std::string() : ":\n" + trimmed(p.err)));
-  }
   r.images = images;
   r.warnings = trimmed(p.err);
-  return r;
+}
+
+}  // namespace
+
+RenderedFigure render_figure(const Figure& f, const fs::path& folder, const PlotOptions& o, bool draw) {
+  return render_figures({f}, folder, o, draw).front();
+}
+
+std::vector<RenderedFigure> render_figures(const std::vector<Figure>& figures, const fs::path& folder, const PlotOptions& o, bool draw) {
+  std::vector<RenderedFigure> out(figures.size());
+  std::vector<std::size_t> to_draw;
+  for (std::size_t i = 0; i < figures.size(); ++i)
+    if (prepare(figures[i], folder, o, draw, out[i])) to_draw.push_back(i);
+  long cpus = ::sysconf(_SC_NPROCESSORS_ONLN);
+  const std::size_t jobs = static_cast<std::size_t>(o.jobs > 0 ? o.jobs : std::max(1L, cpus));
+  // Start up to `jobs` gnuplots, then wait for the oldest before starting the next. Every started
+  // process is waited for, even after a failure, before the first error is thrown.
+  std::vector<std::pair<std::size_t, RunningProcess>> running;
+  std::vector<ProcessOutcome> outcomes(figures.size());
+  std::string first_error;
+  auto wait_oldest = [&]() {
+    auto [index, proc] = running.front();
+    running.erase(running.begin());
+    outcomes[index] = finish_process(proc);
+    if (first_error.empty()) {
+      try {
+        conclude(figures[index], folder, o, outcomes[index], out[index]);
+      } catch (const OutputError& e) {
+        first_error = e.what();
+      }
+    }
+  };
+  for (std::size_t i : to_draw) {
+    if (!first_error.empty()) break;
+    while (running.size() >= jobs) wait_oldest();
+    if (!first_error.empty()) break;
+    try {
+      running.emplace_back(i, start_process({o.gnuplot, out[i].script}, folder));
+    } catch (const OutputError& e) {
+      first_error = e.what();
+    }
+  }
+  while (!running.empty()) wait_oldest();
+  if (!first_error.empty()) throw OutputError(first_error);
+  return out;
 }
 
 // ---- composing scripts --------------------------------------------------------------------
@@ -346,7 +437,7 @@ Panel legend_panel(const std::vector<std::pair<std::string, std::string>>& entri
   p.y.range = "[0:1]";
   const int columns = per_row > 0 ? per_row : static_cast<int>(std::max<std::size_t>(entries.size(), 1));
   p.settings = screen_margins(left, right, bottom, top) + "unset border\nunset tics\nunset grid\n";
-  p.key = "inside center center horizontal maxcols " + std::to_string(columns) + " samplen 2.5 spacing 1.1";
+  p.key = "inside center center horizontal Left reverse maxcols " + std::to_string(columns) + " samplen 2.5 spacing 1.1 width 1";
   for (const auto& [title, style] : entries) p.plots.push_back("NaN with " + style + " title " + gp_quote(title));
   if (p.plots.empty()) p.plots.push_back("NaN notitle");
   return p;

@@ -34,6 +34,8 @@ std::string cost_text(const PlacementResult& p) {
 
 std::string margin_text(const PlacementResult& p) {
   if (std::isinf(p.constraint_margin)) return "–";
+  // Margins within the solvers' feasibility tolerance are an active constraint, shown as 0.
+  if (std::abs(p.constraint_margin) < 1e-7) return "0, active (" + p.tightest_constraint + ")";
   return sig(p.constraint_margin, 3) + " (" + p.tightest_constraint + ")";
 }
 
@@ -214,10 +216,9 @@ void write_ranking_report(const InterventionProblem& problem, const SearchResult
   for (Eigen::Index i = 0; i < problem.objective.output_weights.size(); ++i)
     if (problem.objective.output_weights(i) != 0)
       md << " " << problem.objective.output_names[static_cast<std::size_t>(i)] << " (weight " << sig(problem.objective.output_weights(i), 3) << ")";
-  md << ", " << to_string(problem.objective.aggregation) << " over ";
-  if (problem.objective.frequencies_hz.size() == 1) md << sig(problem.objective.frequencies_hz[0], 3) << " Hz";
-  else md << problem.objective.frequencies_hz.size() << " frequencies from " << sig(problem.objective.frequencies_hz.front(), 3) << " to "
-          << sig(problem.objective.frequencies_hz.back(), 3) << " Hz";
+  if (problem.objective.frequencies_hz.size() == 1) md << ", at " << sig(problem.objective.frequencies_hz[0], 3) << " Hz";
+  else md << ", " << to_string(problem.objective.aggregation) << " over " << problem.objective.frequencies_hz.size() << " frequencies from "
+          << sig(problem.objective.frequencies_hz.front(), 3) << " to " << sig(problem.objective.frequencies_hz.back(), 3) << " Hz";
   md << ".\n\nConstraints:";
   if (problem.constraints.voluntary)
     md << " voluntary movement (the response to torque at each DOF from " << sig(problem.constraints.voluntary->frequencies_hz.front(), 3) << " to "
@@ -248,9 +249,12 @@ void write_ranking_report(const InterventionProblem& problem, const SearchResult
   }
   std::size_t harmful = 0;
   for (const auto& p : r.placements) harmful += p.harmful;
-  md << harmful << " of " << r.placements.size()
-     << " placements are harmful: every amount tried makes the objective worse, so the optimum there is to add nothing "
-        "(principles 5 and 6: the wrong DOF makes tremor worse).\n\n";
+  if (harmful > 0)
+    md << harmful << " of " << r.placements.size()
+       << " placements are harmful: every amount tried makes the objective worse, so the optimum there is to add nothing "
+          "(principles 5 and 6: added at the wrong place, the device makes tremor worse). They are listed below.\n\n";
+  else
+    md << "No placement is harmful: each has some amount that does not make the objective worse.\n\n";
   md << "## Ranking\n\n";
   std::vector<std::string> header{"rank", "placement", "amounts", "reduction"};
   for (Eigen::Index i = 0; i < problem.objective.output_weights.size(); ++i)

@@ -143,7 +143,7 @@ struct KernelArguments {
   bool apply_gains = false;            // B = M diag(G1) rather than the source rows as they are
   const double* z_source = nullptr;    // row i: K, I, D blocks
   const double* rhs_source = nullptr;  // row i: rhs_blocks blocks (M or identity)
-  const double* muscles = nullptr;     // t1, t2, C blocks (when apply_gains)
+  double* muscles = nullptr;           // work: t1, t2, C blocks (when apply_gains)
   double* gains = nullptr;             // out: real then imaginary blocks of G1 (when apply_gains)
   Complex* gains_out = nullptr;        // out: the same as m complex numbers
   double* rows = nullptr;              // work: the augmented rows, 2 n (z_blocks + rhs_blocks) blocks
@@ -152,7 +152,14 @@ struct KernelArguments {
   double* lower = nullptr;             // out: 2 n n
   double* pivot_inverse = nullptr;     // out: 2 n
   Complex* out = nullptr;              // out: the n x columns solution, column-major
+  const Muscle* muscle_list = nullptr;  // when apply_gains: t1, t2, C are gathered into `muscles`
+  // The model's K, I, D, M against the ones the layout was made from (same shapes, checked before).
+  const double* seen[4] = {};
+  const double* now[4] = {};
+  int counts[4] = {};
 };
+
+enum class Outcome { done, layout_stale, pivots_changed };
 
 // Lane `lane` of a vector (the vector itself when V is double).
 template <class V>
@@ -165,26 +172,68 @@ TREMOR_ALWAYS_INLINE double lane_of(const V& v, int lane) {
   }
 }
 
-// G1 = C / ((1 + j w t1)(1 + j w t2)), with (1 + j x)(1 + j y) = (1 - x y) + j (x + y), for the
-// `count` doubles (whole vectors) of the muscle blocks; padding lanes have C = 0 and so gain 0.
-// Also writes the gains as the first a.columns complex numbers of a.gains_out.
+#if defined(__GNUC__)
+// out[c][r] = in[r][c] for 8 x 8 doubles: pairs, then pairs of pairs, then halves are exchanged.
+TREMOR_ALWAYS_INLINE void transpose_8x8(const Vector8 (&in)[8][1], Vector8 (&out)[8]) {
+  Vector8 t[8], u[8];
+  for (int i = 0; i < 8; i += 2) {
+    t[i] = __builtin_shufflevector(in[i][0], in[i + 1][0], 0, 8, 2, 10, 4, 12, 6, 14);
+    t[i + 1] = __builtin_shufflevector(in[i][0], in[i + 1][0], 1, 9, 3, 11, 5, 13, 7, 15);
+  }
+  for (int i = 0; i < 8; i += 4)
+    for (int j = 0; j < 2; ++j) {
+      u[i + j] = __builtin_shufflevector(t[i + j], t[i + j + 2], 0, 1, 8, 9, 4, 5, 12, 13);
+      u[i + j + 2] = __builtin_shufflevector(t[i + j], t[i + j + 2], 2, 3, 10, 11, 6, 7, 14, 15);
+    }
+  for (int j = 0; j < 4; ++j) {
+    out[j] = __builtin_shufflevector(u[j], u[j + 4], 0, 1, 2, 3, 8, 9, 10, 11);
+    out[j + 4] = __builtin_shufflevector(u[j], u[j + 4], 4, 5, 6, 7, 12, 13, 14, 15);
+  }
+}
+#endif
+
+// G1 = C / ((1 + j w t1)(1 + j w t2)), with (1 + j x)(1 + j y) = (1 - x y) + j (x + y), into the
+// blocks a.gains (real `count` doubles, then imaginary) and as the first a.columns complex numbers
+// of a.gains_out. Padding lanes have C = 0 and so gain 0.
 template <class V>
-TREMOR_ALWAYS_INLINE void excitation_gains_with(const KernelArguments& a, V* gain_re, V* gain_im, int count) {
+TREMOR_ALWAYS_INLINE void excitation_gains_with(const KernelArguments& a, int count) {
   constexpr int W = VectorWidth<V>::value;
   const double w = a.omega;
+  for (int col = 0; col < a.columns; ++col) {
+    const Muscle& mu = a.muscle_list[col];
+    a.muscles[col] = mu.t1_s;
+    a.muscles[count + col] = mu.t2_s;
+    a.muscles[2 * count + col] = mu.peak_force_n;
+  }
   for (int o = 0; o < count; o += W) {
     const V x = w * load<V>(a.muscles + o), y = w * load<V>(a.muscles + count + o);
     const V c = load<V>(a.muscles + 2 * count + o);
     const V dr = 1.0 - x * y, di = x + y;
     const V scale = c / (dr * dr + di * di);
-    gain_re[o / W] = scale * dr;
-    gain_im[o / W] = -(scale * di);
+    store(a.gains + o, scale * dr);
+    store(a.gains + count + o, -(scale * di));
   }
   double* g = reinterpret_cast<double*>(a.gains_out);
   for (int col = 0; col < a.columns; ++col) {
-    g[2 * col] = lane_of(gain_re[col / W], col % W);
-    g[2 * col + 1] = lane_of(gain_im[col / W], col % W);
+    g[2 * col] = a.gains[col];
+    g[2 * col + 1] = a.gains[count + col];
   }
+}
+
+// Whether seen[m][0, count[m]) == now[m][0, count[m]), entry by entry, for the 4 matrices m.
+template <class V>
+TREMOR_ALWAYS_INLINE bool same_matrices_with(const double* const* seen, const double* const* now, const int* count) {
+  constexpr int W = VectorWidth<V>::value;
+  bool same = true;
+  if constexpr (W > 1) {
+    auto differ = V{} != V{};
+    for (int m = 0; m < 4; ++m)
+      for (int o = 0; o + W <= count[m]; o += W) differ |= load<V>(seen[m] + o) != load<V>(now[m] + o);
+    for (int c = 0; c < W; ++c) same &= differ[c] == 0;
+  }
+  for (int m = 0; m < 4; ++m)
+    for (int o = count[m] - count[m] % W; o < count[m]; ++o) same &= seen[m][o] == now[m][o];
+  return same;
 }
 
 // ----- Any size: rows in memory, the pivot searched at every step. --------------------------------
@@ -203,15 +252,7 @@ TREMOR_ALWAYS_INLINE void eliminate_and_solve_searching(const KernelArguments& a
   int* const pivot_rows = a.pivot_rows;
   const double w = a.omega, w2 = w * w;
 
-  if (a.apply_gains) {
-    // The gains are written to a.gains as blocks, which the rows below read back.
-    std::vector<V> re(static_cast<std::size_t>(rhs_doubles / W)), im(re.size());
-    excitation_gains_with<V>(a, re.data(), im.data(), rhs_doubles);
-    for (int o = 0; o < rhs_doubles; o += W) {
-      store(a.gains + o, re[static_cast<std::size_t>(o / W)]);
-      store(a.gains + rhs_doubles + o, im[static_cast<std::size_t>(o / W)]);
-    }
-  }
+  if (a.apply_gains) excitation_gains_with<V>(a, rhs_doubles);
 
   // Row i of [Z | B]: Z = K - w^2 I + j w D, B = source (times G1 column by column).
   for (int i = 0; i < n; ++i) {
@@ -308,11 +349,15 @@ TREMOR_ALWAYS_INLINE void eliminate_and_solve_searching(const KernelArguments& a
 // ----- Up to 8 DOFs and 16 columns, with the previous pivot order. -------------------------------
 //
 // Every loop is unrolled to 8 rows (rows past n are skipped by branches that always go the same
-// way), so every index is a constant and the rows of [Z | B] live in registers. Storage row s is
-// Z's row pivot_rows[s], so step k's pivot is row k; the result is false, and the evaluation is to
-// be redone by eliminate_and_solve_searching, if some step's pivot is not (one of) the largest
-// |z|^2 of its column. Checking costs a comparison per entry and is off the chain of dependent
-// steps (pivot -> reciprocal -> multipliers -> next column -> next pivot) that bounds this size.
+// way), so every index is a constant and rows live in registers. Storage row s is Z's row
+// pivot_rows[s], so step k's pivot is row k; the result is false, and the evaluation is to be
+// redone by eliminate_and_solve_searching, if some step's pivot is not (one of) the largest |z|^2
+// of its column. That check is a comparison per entry, off the chain of dependent steps (pivot ->
+// reciprocal -> multipliers -> next column -> next pivot) that bounds the time at this size.
+//
+// Z is eliminated first, alone (its 8 rows fit in registers); B then goes through the same row
+// operations (the multipliers are read back as broadcasts) and the back substitution, 8 columns
+// at a time, and its rows are written out transposed.
 #if defined(__clang__)
 #define TREMOR_UNROLL _Pragma("unroll")
 #elif defined(__GNUC__)
@@ -321,54 +366,125 @@ TREMOR_ALWAYS_INLINE void eliminate_and_solve_searching(const KernelArguments& a
 #define TREMOR_UNROLL
 #endif
 
+// Column-major output of 8 rows x 8 columns of the solution, (re, im) interleaved: out_column[c]
+// is where entry (0, c) goes; rows below n and columns from `columns` on are not written.
 template <class V>
-TREMOR_ALWAYS_INLINE bool eliminate_and_solve_small(const KernelArguments& a) {
+TREMOR_ALWAYS_INLINE void write_columns(const V (&re)[8][8 / VectorWidth<V>::value],
+                                        const V (&im)[8][8 / VectorWidth<V>::value], int n, int first_column,
+                                        int columns, double* out) {
   constexpr int W = VectorWidth<V>::value;
-  constexpr int R = 8;         // rows unrolled to
-  constexpr int ZV = 8 / W;    // vectors of a row's Z part (one block)
-  constexpr int BV = 16 / W;   // vectors of a row's B part (two blocks)
+  const int column_stride = 2 * n;
+#if defined(__GNUC__)
+  if constexpr (W == 8) {
+    // Transpose the real and the imaginary 8 x 8 (24 shuffles each), then interleave each column:
+    // 16 doubles per column, of which the first 2 n are its entries. Those 16 are stored whole
+    // where the overhang lands on columns written afterwards; the last columns entry by entry.
+    Vector8 cr[8], ci[8];
+    transpose_8x8(re, cr);
+    transpose_8x8(im, ci);
+    const int whole_until = (column_stride * columns - 16) / column_stride;  // columns < this: whole
+    TREMOR_UNROLL for (int c = 0; c < 8; ++c) {
+      const int col = first_column + c;
+      if (col >= columns) break;
+      const Vector8 low = __builtin_shufflevector(cr[c], ci[c], 0, 8, 1, 9, 2, 10, 3, 11);
+      const Vector8 high = __builtin_shufflevector(cr[c], ci[c], 4, 12, 5, 13, 6, 14, 7, 15);
+      double* to = out + col * column_stride;
+      if (col < whole_until) {
+        store(to, low);
+        store(to + 8, high);
+      } else {
+        double column[16];
+        store(column, low);
+        store(column + 8, high);
+        std::memcpy(to, column, static_cast<std::size_t>(column_stride) * sizeof(double));
+      }
+    }
+    return;
+  }
+#endif
+  // Otherwise rows k and k + 1 together: their entries are adjacent in a column.
+  TREMOR_UNROLL for (int k = 0; k < 8; k += 2) {
+    if (k >= n) break;
+    double* to = out + 2 * k;
+    TREMOR_UNROLL for (int c = 0; c < 8; ++c) {
+      const int col = first_column + c;
+      if (col >= columns) break;
+      const double first[2] = {lane_of(re[k][c / W], c % W), lane_of(im[k][c / W], c % W)};
+      if (k + 1 < n) {
+        const double both[4] = {first[0], first[1], lane_of(re[k + 1][c / W], c % W), lane_of(im[k + 1][c / W], c % W)};
+        std::memcpy(to + col * column_stride, both, sizeof both);
+      } else {
+        std::memcpy(to + col * column_stride, first, sizeof first);
+      }
+    }
+  }
+}
+
+template <class V>
+TREMOR_ALWAYS_INLINE Outcome eliminate_and_solve_small(const KernelArguments& a) {
+  constexpr int W = VectorWidth<V>::value;
+  constexpr int R = 8;        // rows unrolled to
+  constexpr int PV = 8 / W;   // vectors per 8 doubles (a row's Z part)
+  constexpr int BV = 16 / W;  // vectors of a row's B part (two blocks)
   const int n = a.n, source_doubles = block_lanes * a.rhs_blocks;  // rhs_blocks is 1 or 2
+  const int row_doubles = block_lanes * (1 + a.rhs_blocks);
   const double w = a.omega, w2 = w * w;
   const int* const pivot_rows = a.pivot_rows;
+  double* const lower = a.lower;
 
-  V gain_re[BV] = {}, gain_im[BV] = {};
-  if (a.apply_gains) excitation_gains_with<V>(a, gain_re, gain_im, source_doubles);
-
-  V zr[R][ZV] = {}, zi[R][ZV] = {}, br[R][BV] = {}, bi[R][BV] = {};
+  // [Z | B]'s rows in the order to try, B = M diag(G1) (or M, or I).
+  if (a.apply_gains) excitation_gains_with<V>(a, source_doubles);
+  V gr[BV], gi[BV];
+  TREMOR_UNROLL for (int v = 0; v < BV; ++v) {
+    const bool used = v * W < source_doubles;
+    gr[v] = a.apply_gains && used ? load<V>(a.gains + v * W) : splat<V>(a.apply_gains ? 0.0 : 1.0);
+    gi[v] = a.apply_gains && used ? load<V>(a.gains + source_doubles + v * W) : splat<V>(0.0);
+  }
+  V zr[R][PV] = {}, zi[R][PV] = {}, br[R][BV] = {}, bi[R][BV] = {};
   TREMOR_UNROLL for (int s = 0; s < R; ++s) {
     if (s >= n) break;
-    const int i = pivot_rows[s];
-    const double* source = a.z_source + 3 * i * block_lanes;
-    TREMOR_UNROLL for (int v = 0; v < ZV; ++v) {
+    const double* source = a.z_source + 3 * pivot_rows[s] * block_lanes;
+    TREMOR_UNROLL for (int v = 0; v < PV; ++v) {
       zr[s][v] = load<V>(source + v * W) - w2 * load<V>(source + block_lanes + v * W);
       zi[s][v] = w * load<V>(source + 2 * block_lanes + v * W);
     }
-    const double* rhs = a.rhs_source + i * source_doubles;
+    const double* rhs = a.rhs_source + pivot_rows[s] * source_doubles;
     TREMOR_UNROLL for (int v = 0; v < BV; ++v) {
       if (v * W >= source_doubles) break;
       const V r = load<V>(rhs + v * W);
-      br[s][v] = a.apply_gains ? r * gain_re[v] : r;
-      bi[s][v] = a.apply_gains ? r * gain_im[v] : splat<V>(0.0);
+      br[s][v] = r * gr[v];
+      bi[s][v] = r * gi[v];
     }
   }
 
+  // Elimination. The chain from one pivot to the next is kept short: l = a conj(u) / |u|^2 does not
+  // wait for the division to start, and the next pivot is computed at once as a scalar (the same
+  // expression as its lane of the row update, which nothing reads afterwards).
   bool pivots_hold = true;
+  double next_ur = 0, next_ui = 0;
   TREMOR_UNROLL for (int k = 0; k < R; ++k) {
     if (k >= n) break;
-    const double ur = lane_of(zr[k][k / W], k % W), ui = lane_of(zi[k][k / W], k % W);
+    const double ur = k == 0 ? lane_of(zr[0][0], 0) : next_ur;
+    const double ui = k == 0 ? lane_of(zi[0][0], 0) : next_ui;
     const double magnitude2 = ur * ur + ui * ui;
-    const Complex inverse = reciprocal(ur, ui);
-    const double vr = inverse.real(), vi = inverse.imag();
-    a.pivot_inverse[2 * k] = vr;
-    a.pivot_inverse[2 * k + 1] = vi;
+    if (!(std::isnormal(magnitude2) && magnitude2 < 1e300)) [[unlikely]]
+      return Outcome::pivots_changed;  // the searching kernel's scaled division deals with it
+    const double scale = 1.0 / magnitude2;
+    a.pivot_inverse[2 * k] = ur * scale;
+    a.pivot_inverse[2 * k + 1] = -ui * scale;
     TREMOR_UNROLL for (int t = k + 1; t < R; ++t) {
       if (t >= n) break;
       const double ar = lane_of(zr[t][k / W], k % W), ai = lane_of(zi[t][k / W], k % W);
       pivots_hold &= ar * ar + ai * ai <= magnitude2;
-      const double lr = ar * vr - ai * vi, li = ar * vi + ai * vr;
-      a.lower[2 * (t * n + k)] = lr;
-      a.lower[2 * (t * n + k) + 1] = li;
-      TREMOR_UNROLL for (int v = 0; v < ZV; ++v) {
+      const double lr = (ar * ur + ai * ui) * scale, li = (ai * ur - ar * ui) * scale;
+      lower[2 * (t * n + k)] = lr;
+      lower[2 * (t * n + k) + 1] = li;
+      if (t == k + 1) {
+        const double pr = lane_of(zr[k][t / W], t % W), pi = lane_of(zi[k][t / W], t % W);
+        next_ur = lane_of(zr[t][t / W], t % W) - lr * pr + li * pi;
+        next_ui = lane_of(zi[t][t / W], t % W) - lr * pi - li * pr;
+      }
+      TREMOR_UNROLL for (int v = 0; v < PV; ++v) {
         const V nr = zr[t][v] - lr * zr[k][v] + li * zi[k][v];
         zi[t][v] = zi[t][v] - lr * zi[k][v] - li * zr[k][v];
         zr[t][v] = nr;
@@ -380,22 +496,38 @@ TREMOR_ALWAYS_INLINE bool eliminate_and_solve_small(const KernelArguments& a) {
       }
     }
   }
-  if (!pivots_hold) return false;
+  // Checked only now, so that the comparison runs alongside the elimination's chain.
+  if (!same_matrices_with<V>(a.seen, a.now, a.counts)) return Outcome::layout_stale;
+  if (!pivots_hold) return Outcome::pivots_changed;
 
-  // Back substitution as in eliminate_and_solve_searching.
+  // U, for solve(): storage row s is step s.
+  double* const rows = a.rows;
+  TREMOR_UNROLL for (int s = 0; s < R; ++s) {
+    if (s >= n) break;
+    a.storage_rows[s] = s;
+    TREMOR_UNROLL for (int v = 0; v < PV; ++v) {
+      store(rows + 2 * s * row_doubles + v * W, zr[s][v]);
+      store(rows + (2 * s + 1) * row_doubles + v * W, zi[s][v]);
+    }
+  }
+
+  // x_k = y_k / U(k, k) - sum_{j > k} (U(k, j) / U(k, k)) x_j from the last row up. Dividing y_k
+  // and U's row first keeps that product out of the chain from x_{k+1} to x_k; the newest x_{k+1}
+  // comes last, and the terms' real and imaginary products go to separate accumulators.
   TREMOR_UNROLL for (int k = R - 1; k >= 0; --k) {
     if (k >= n) continue;
     const double vr = a.pivot_inverse[2 * k], vi = a.pivot_inverse[2 * k + 1];
     V re_a[BV], im_a[BV], re_b[BV], im_b[BV];
     TREMOR_UNROLL for (int v = 0; v < BV; ++v) {
-      re_a[v] = br[k][v];
-      im_a[v] = bi[k][v];
+      re_a[v] = vr * br[k][v] - vi * bi[k][v];
+      im_a[v] = vi * br[k][v] + vr * bi[k][v];
       re_b[v] = splat<V>(0.0);
       im_b[v] = splat<V>(0.0);
     }
     TREMOR_UNROLL for (int j = R - 1; j > k; --j) {
       if (j >= n) continue;
-      const double ur = lane_of(zr[k][j / W], j % W), ui = lane_of(zi[k][j / W], j % W);
+      const double pr = lane_of(zr[k][j / W], j % W), pi = lane_of(zi[k][j / W], j % W);
+      const double ur = pr * vr - pi * vi, ui = pr * vi + pi * vr;
       TREMOR_UNROLL for (int v = 0; v < BV; ++v) {
         re_a[v] = re_a[v] - ur * br[j][v];
         re_b[v] = re_b[v] + ui * bi[j][v];
@@ -404,86 +536,59 @@ TREMOR_ALWAYS_INLINE bool eliminate_and_solve_small(const KernelArguments& a) {
       }
     }
     TREMOR_UNROLL for (int v = 0; v < BV; ++v) {
-      const V sr = re_a[v] + re_b[v], si = im_a[v] + im_b[v];
-      br[k][v] = vr * sr - vi * si;
-      bi[k][v] = vi * sr + vr * si;
+      br[k][v] = re_a[v] + re_b[v];
+      bi[k][v] = im_a[v] + im_b[v];
     }
   }
 
-  // U for solve(): storage row s is step s.
-  const int row_doubles = block_lanes * (1 + a.rhs_blocks);
-  TREMOR_UNROLL for (int s = 0; s < R; ++s) {
-    if (s >= n) break;
-    a.storage_rows[s] = s;
-    TREMOR_UNROLL for (int v = 0; v < ZV; ++v) {
-      store(a.rows + 2 * s * row_doubles + v * W, zr[s][v]);
-      store(a.rows + (2 * s + 1) * row_doubles + v * W, zi[s][v]);
-    }
+  // The solution, 8 columns at a time.
+  TREMOR_UNROLL for (int half = 0; half < 2; ++half) {
+    if (half * block_lanes >= a.columns) break;
+    V hr[R][PV], hi[R][PV];
+    TREMOR_UNROLL for (int k = 0; k < R; ++k)
+      TREMOR_UNROLL for (int v = 0; v < PV; ++v) {
+        hr[k][v] = br[k][half * PV + v];
+        hi[k][v] = bi[k][half * PV + v];
+      }
+    write_columns<V>(hr, hi, n, half * block_lanes, a.columns, reinterpret_cast<double*>(a.out));
   }
-
-  // Row k of the solution into row k of the column-major result, one 16-byte (re, im) per entry.
-  double* out = reinterpret_cast<double*>(a.out);
-  TREMOR_UNROLL for (int k = 0; k < R; ++k) {
-    if (k >= n) break;
-    TREMOR_UNROLL for (int col = 0; col < 2 * block_lanes; ++col) {
-      if (col >= a.columns) break;
-      const double entry[2] = {lane_of(br[k][col / W], col % W), lane_of(bi[k][col / W], col % W)};
-      std::memcpy(out + 2 * (col * n + k), entry, sizeof entry);
-    }
-  }
-  return true;
+  return Outcome::done;
 }
 
 template <class V>
-TREMOR_ALWAYS_INLINE void evaluate_response_with(const KernelArguments& a, bool try_previous_order) {
-  if (try_previous_order && a.z_blocks == 1 && a.rhs_blocks <= 2 && eliminate_and_solve_small<V>(a)) return;
+TREMOR_ALWAYS_INLINE Outcome evaluate_response_with(const KernelArguments& a, bool try_previous_order) {
+  if (try_previous_order && a.z_blocks == 1 && a.rhs_blocks <= 2) {
+    const Outcome outcome = eliminate_and_solve_small<V>(a);
+    if (outcome != Outcome::pivots_changed) return outcome;
+  }
+  if (!same_matrices_with<V>(a.seen, a.now, a.counts)) return Outcome::layout_stale;
   eliminate_and_solve_searching<V>(a);
-}
-
-// Whether a[0, count) == b[0, count), entry by entry.
-template <class V>
-TREMOR_ALWAYS_INLINE bool same_values_with(const double* a, const double* b, int count) {
-  constexpr int W = VectorWidth<V>::value;
-  int o = 0;
-  if constexpr (W > 1) {
-    auto differ = V{} != V{};
-    for (; o + W <= count; o += W) differ |= load<V>(a + o) != load<V>(b + o);
-    for (int c = 0; c < W; ++c)
-      if (differ[c]) return false;
-  }
-  for (; o < count; ++o)
-    if (a[o] != b[o]) return false;
-  return true;
+  return Outcome::done;
 }
 
 #pragma GCC diagnostic pop
 
 struct KernelSet {
-  void (*evaluate)(const KernelArguments&, bool try_previous_order);
-  bool (*same_values)(const double*, const double*, int);
+  Outcome (*evaluate)(const KernelArguments&, bool try_previous_order);
 };
 
 #if defined(__GNUC__) && defined(__x86_64__)
 #define TREMOR_AVX512 gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")
 #define TREMOR_AVX2 gnu::target("avx2,fma")
-[[TREMOR_AVX512]] void evaluate_avx512(const KernelArguments& a, bool t) { evaluate_response_with<Vector8>(a, t); }
-[[TREMOR_AVX512]] bool same_values_avx512(const double* a, const double* b, int c) { return same_values_with<Vector8>(a, b, c); }
-[[TREMOR_AVX2]] void evaluate_avx2(const KernelArguments& a, bool t) { evaluate_response_with<Vector4>(a, t); }
-[[TREMOR_AVX2]] bool same_values_avx2(const double* a, const double* b, int c) { return same_values_with<Vector4>(a, b, c); }
-void evaluate_sse2(const KernelArguments& a, bool t) { evaluate_response_with<Vector2>(a, t); }
-bool same_values_sse2(const double* a, const double* b, int c) { return same_values_with<Vector2>(a, b, c); }
+[[TREMOR_AVX512]] Outcome evaluate_avx512(const KernelArguments& a, bool t) { return evaluate_response_with<Vector8>(a, t); }
+[[TREMOR_AVX2]] Outcome evaluate_avx2(const KernelArguments& a, bool t) { return evaluate_response_with<Vector4>(a, t); }
+Outcome evaluate_sse2(const KernelArguments& a, bool t) { return evaluate_response_with<Vector2>(a, t); }
 
 KernelSet pick_kernels() {
   __builtin_cpu_init();
   if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
-    return {evaluate_avx512, same_values_avx512};
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return {evaluate_avx2, same_values_avx2};
-  return {evaluate_sse2, same_values_sse2};
+    return {evaluate_avx512};
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return {evaluate_avx2};
+  return {evaluate_sse2};
 }
 #else
-void evaluate_portable(const KernelArguments& a, bool t) { evaluate_response_with<double>(a, t); }
-bool same_values_portable(const double* a, const double* b, int c) { return same_values_with<double>(a, b, c); }
-KernelSet pick_kernels() { return {evaluate_portable, same_values_portable}; }
+Outcome evaluate_portable(const KernelArguments& a, bool t) { return evaluate_response_with<double>(a, t); }
+KernelSet pick_kernels() { return {evaluate_portable}; }
 #endif
 
 // The CPU's kernels, chosen once per process (thread-safe static initialisation).
@@ -493,11 +598,6 @@ const KernelSet& kernels() {
 }
 
 std::size_t blocks_for(Eigen::Index columns) { return static_cast<std::size_t>((columns + 7) / 8); }
-
-bool same_matrix(const Eigen::MatrixXd& seen, const Eigen::MatrixXd& now) {
-  return seen.rows() == now.rows() && seen.cols() == now.cols() &&
-         kernels().same_values(seen.data(), now.data(), static_cast<int>(now.size()));
-}
 
 }  // namespace
 
@@ -542,47 +642,53 @@ void ResponseWorkspace::refresh_model_layout(const LimbModel& model) {
 }
 
 void ResponseWorkspace::evaluate(const LimbModel& model, double omega, RightHandSide rhs, Eigen::MatrixXcd& out) {
-  if (!same_matrix(seen_stiffness_, model.stiffness) || !same_matrix(seen_inertia_, model.inertia) ||
-      !same_matrix(seen_damping_, model.damping) || !same_matrix(seen_moment_arm_, model.moment_arm_m) ||
-      muscle_lanes_.size() != 8 * 3 * blocks_for(model.muscle_count()))
-    refresh_model_layout(model);
+  const Eigen::MatrixXd* const seen[4] = {&seen_stiffness_, &seen_inertia_, &seen_damping_, &seen_moment_arm_};
+  const Eigen::MatrixXd* const now[4] = {&model.stiffness, &model.inertia, &model.damping, &model.moment_arm_m};
+  bool same_shapes = muscle_lanes_.size() == 8 * 3 * blocks_for(model.muscle_count());
+  for (int i = 0; i < 4; ++i) same_shapes = same_shapes && seen[i]->rows() == now[i]->rows() && seen[i]->cols() == now[i]->cols();
+  if (!same_shapes) refresh_model_layout(model);
+
   const Eigen::Index n = model.dof_count(), m = model.muscle_count();
   const Eigen::Index columns = rhs == RightHandSide::identity ? n : m;
   const std::size_t zb = blocks_for(n), bb = blocks_for(columns);
   row_blocks_ = zb + bb;
   if (out.rows() != n || out.cols() != columns) out.resize(n, columns);
   const bool apply_gains = rhs == RightHandSide::moment_arms_times_gains;
-  if (apply_gains) {
-    if (gains_.size() != m) gains_.resize(m);
-    // Muscle parameters are read on every call (a few scalars; cheaper than checking them).
-    const std::size_t mb = blocks_for(m);
-    for (std::size_t k = 0; k < static_cast<std::size_t>(m); ++k) {
-      const Muscle& mu = model.muscles[k];
-      muscle_lanes_[k] = mu.t1_s;
-      muscle_lanes_[8 * mb + k] = mu.t2_s;
-      muscle_lanes_[16 * mb + k] = mu.peak_force_n;
-    }
-  }
+  if (apply_gains && gains_.size() != m) gains_.resize(m);
 
-  KernelArguments args;
-  args.n = static_cast<int>(n);
-  args.columns = static_cast<int>(columns);
-  args.z_blocks = static_cast<int>(zb);
-  args.rhs_blocks = static_cast<int>(bb);
-  args.omega = omega;
-  args.apply_gains = apply_gains;
-  args.z_source = z_source_rows_.data();
-  args.rhs_source = (rhs == RightHandSide::identity ? identity_rows_ : moment_arm_rows_).data();
-  args.muscles = muscle_lanes_.data();
-  args.gains = gain_blocks_.data();
-  args.gains_out = gains_.data();
-  args.rows = rows_.data();
-  args.pivot_rows = pivot_rows_.data();
-  args.storage_rows = storage_rows_.data();
-  args.lower = lower_.data();
-  args.pivot_inverse = pivot_inverse_.data();
-  args.out = out.data();
-  kernels().evaluate(args, pivot_order_known_);
+  // The kernel compares the model's matrices with the layout's (its contents, the shapes being
+  // equal by now) and reports a stale layout, which is then rebuilt for a second run.
+  auto run = [&](bool try_previous_order) {
+    KernelArguments a;
+    a.n = static_cast<int>(n);
+    a.columns = static_cast<int>(columns);
+    a.z_blocks = static_cast<int>(zb);
+    a.rhs_blocks = static_cast<int>(bb);
+    a.omega = omega;
+    a.apply_gains = apply_gains;
+    a.z_source = z_source_rows_.data();
+    a.rhs_source = (rhs == RightHandSide::identity ? identity_rows_ : moment_arm_rows_).data();
+    a.muscles = muscle_lanes_.data();
+    a.gains = gain_blocks_.data();
+    a.gains_out = gains_.data();
+    a.rows = rows_.data();
+    a.pivot_rows = pivot_rows_.data();
+    a.storage_rows = storage_rows_.data();
+    a.lower = lower_.data();
+    a.pivot_inverse = pivot_inverse_.data();
+    a.out = out.data();
+    a.muscle_list = model.muscles.data();
+    for (int i = 0; i < 4; ++i) {
+      a.seen[i] = seen[i]->data();
+      a.now[i] = now[i]->data();
+      a.counts[i] = static_cast<int>(now[i]->size());
+    }
+    return kernels().evaluate(a, try_previous_order);
+  };
+  if (run(pivot_order_known_) == Outcome::layout_stale) {
+    refresh_model_layout(model);
+    run(false);
+  }
 
   pivot_order_known_ = true;
   omega_ = omega;

@@ -10,7 +10,8 @@
 //   format, problem {name, description, file, model, model_file}
 //   objective {phases ("sum" | "rms" | "given"), hand_output (bool), outputs [names],
 //              output_weights [per output], aggregation, frequencies_hz [..], frequency_weights,
-//              smooth_max_power, input_amplitude [per muscle], muscles [names]}
+//              smooth_max_power, muscles [names], input_amplitude [per muscle], and
+//              input_phase_rad [per muscle] for given phases}
 //   constraints_spec {voluntary: {frequencies_hz, max_loss} | null, max_added_mass_kg | null,
 //                     max_weakness_N | null}
 //   dofs [names], report_frequencies_hz [..], hand_axes [names] (only with a hand Jacobian)
@@ -60,12 +61,13 @@
 //     weighted ratio falls below 1 at some frequency, with its smallest, smallest first
 //     (1 +- 1e-9 counts as 1)
 //   principles [{id (5 | 6), statement, holds, evidence}]: 5 holds when added inertia (or the
-//     hand mass) raises the weighted tremor in some cell and lowers it in another; 6 the same for
-//     damping or stiffness
+//     hand mass) raises the weighted tremor in some cell and lowers it in another cell of the same
+//     kind; 6 the same for stiffness or damping; evidence counts the cells and names the extremes
 //
 // ---- CSV files -----------------------------------------------------------------------------
 //   evaluate: tremor.csv (design, dof, frequency_hz, tremor_before_mrad, tremor_after_mrad, ratio),
-//     tremor_band_mean.csv (dof, baseline, design_1, ...; mrad), objective_per_frequency.csv
+//     tremor_band_mean.csv (dof, baseline, design_1, ...; mrad), tremor_spectrum.csv (frequency_hz,
+//     baseline_<DOF>..., design_<i>_<DOF>...; mrad), objective_per_frequency.csv
 //     (frequency_hz, baseline, design_1, ...), constraints.csv (design, constraint, value, satisfied)
 //   sweep: sweep_tremor_ratio.csv (kind, where, scale, amount, frequency_hz, dof_measured, ratio),
 //     sweep_objective_ratio.csv (kind, where, scale, amount, objective_ratio), and one matrix per

@@ -24,6 +24,7 @@ struct PlotOptions {
   bool png = true;                  ///< terminal pngcairo
   std::string font = "Arial";       ///< font family of both terminals (fontconfig maps it for PNG)
   int font_size = 11;               ///< points (SVG); the PNG uses one point less (its text renders larger)
+  int jobs = 0;                     ///< gnuplot processes at a time in render_figures (0: one per CPU)
 };
 
 /// A figure: gnuplot commands (no `set terminal`/`set output`) that draw it from data files named
@@ -50,6 +51,11 @@ std::string figure_script(const Figure& figure, const PlotOptions& options);
 /// or fails, or a data file is missing, or an image was not produced.
 RenderedFigure render_figure(const Figure& figure, const std::filesystem::path& folder, const PlotOptions& options,
                              bool draw = true);
+
+/// The same for several figures, up to options.jobs gnuplot processes at a time; every process is
+/// waited for before the first failure is thrown.
+std::vector<RenderedFigure> render_figures(const std::vector<Figure>& figures, const std::filesystem::path& folder,
+                                           const PlotOptions& options, bool draw = true);
 
 /// Runs `<gnuplot> --version` and returns its output ("gnuplot 5.4 patchlevel 4"). Throws
 /// OutputError with a clear message (install gnuplot, or pass another executable, or skip the
