@@ -4,7 +4,7 @@ find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
 file(GLOB TREMOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(tremor_tests main.cpp test_support.cpp ${TREMOR_TEST_SOURCES})
+add_executable(tremor_tests main.cpp test_support.cpp json_schema_check.cpp ${TREMOR_TEST_SOURCES})
 target_link_libraries(tremor_tests PRIVATE tremor_core Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_include_directories(tremor_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tremor_tests PRIVATE

@@ -51,6 +51,17 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("tremor 0.1.0"));
   std::vector<Command> commands{add_response(app), add_modes(app), add_impulse(app), add_simulate(app), add_derive_jacobian(app),
                                 add_analyse(app), add_evaluate(app), add_sweep(app), add_optimise(app)};
+  // The command list of `tremor --help` shows two lines per command; the rest of a long
+  // description moves to the end of that command's own --help.
+  for (auto& c : commands) {
+    const std::string d = c.app->get_description();
+    std::size_t cut = d.find('\n');
+    if (cut != std::string::npos) cut = d.find('\n', cut + 1);
+    if (cut != std::string::npos && cut + 1 < d.size()) {
+      c.app->description(d.substr(0, cut));
+      c.app->footer(d.substr(cut + 1));
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Rebuilds every committed results folder from the shipped problems (run after a change that
+# moves a number; the tests compare the committed analysis.json and sweep.json with fresh runs).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/build.sh >/dev/null
+t=build/tremor
+for p in corie2019 davidson2017 postures; do $t analyse "problems/$p.json" --out "results/$p" --force --quiet; done
+$t sweep problems/principles56.json --out results/principles56 --force --quiet
+$t evaluate problems/evaluate_example.json --out results/evaluate_example --force --quiet
+for p in default inertia stiffness_orthosis utensil toxin robust_postures nlopt_vs_ipopt; do
+  $t optimise "problems/$p.json" --out "results/$p" --force --quiet
+done
+echo "regenerated: $(ls results | tr '\n' ' ')"
