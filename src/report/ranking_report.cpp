@@ -230,12 +230,13 @@ void write_ranking_report(const InterventionProblem& problem, const SearchResult
   md << " bounds on every amount.\n\n";
   const SearchSpec& s = *problem.search;
   md << "Search: " << r.placements.size() << " placements (candidates:";
-  for (const auto& c : s.candidates) md << " " << c.name << " (" << to_string(c.kind) << ", " << c.places.size() << " places" << (c.max_places > 1 ? ", up to " + std::to_string(c.max_places) + " at once" : "") << ")";
+  for (const auto& c : s.candidates) md << " " << c.name << " (" << to_string(c.kind) << ", " << c.places.size() << (c.places.size() == 1 ? " place" : " places") << (c.max_places > 1 ? ", up to " + std::to_string(c.max_places) + " at once" : "") << ")";
   md << "; up to " << s.max_devices << " device" << (s.max_devices > 1 ? "s" : "") << " at once), amounts optimised by "
      << (s.optimiser.library == "ipopt" ? std::string("Ipopt") : "NLopt " + s.optimiser.algorithm) << " with " << s.multistart
      << " start" << (s.multistart > 1 ? "s" : "") << " each (seed " << s.seed << "); " << r.evaluations << " objective evaluations.\n\n";
   md << "## The answer\n\n";
-  md << "Baseline objective: " << sig(r.baseline_objective, 4) << (problem.objective.hand_output ? " mm" : " rad") << ".\n\n";
+  md << "Baseline objective: " << sig(r.baseline_objective, 4) << (problem.objective.hand_output ? " mm" : " rad")
+     << " (tremor per a.u. of input; a.u. 1 is each muscle's full peak force, so read the relative changes).\n\n";
   if (best) {
     md << "**Best: " << best->label << "** — " << amounts_text(best->design) << ": the objective falls by **" << sig(best->reduction_percent, 3)
        << "%**";
