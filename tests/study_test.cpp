@@ -173,10 +173,16 @@ TEST_CASE("analysis.json of the shipped study validates against its schema and m
   const nlohmann::json fresh = nlohmann::json::parse(analysis_json(r));
   const nlohmann::json schema = nlohmann::json::parse(test::read_text(test::source_path("problems/schema/analysis-result.schema.json")));
   CHECK(test::schema_violation(schema, fresh) == "");
+  // With every analysis run, every documented key is there.
+  for (auto it = schema["properties"].begin(); it != schema["properties"].end(); ++it) {
+    INFO(it.key());
+    CHECK(fresh.contains(it.key()));
+  }
+  CHECK(fresh["principles"].size() == 4);
   // The schema is not vacuous: a document missing a required key, or with a wrong type, fails.
   nlohmann::json broken = fresh;
-  broken.erase("coupling");
-  CHECK(test::schema_violation(schema, broken) == ": missing required key coupling");
+  broken.erase("dofs");
+  CHECK(test::schema_violation(schema, broken) == ": missing required key dofs");
   broken = fresh;
   broken["principles"][0]["holds"] = "yes";
   CHECK_THAT(test::schema_violation(schema, broken), Catch::StartsWith("/principles/0/holds: expected type \"boolean\""));

@@ -1,5 +1,8 @@
 #include "tremor/interventions/intervention.hpp"
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -117,6 +120,29 @@ DesignMap::DesignMap(const LimbModel& base, Design design) : base_(base), design
       weakness.push_back(unit_weakness);
     }
   }
+  lower_ = design_.lower_bounds();
+  upper_ = design_.upper_bounds();
+  // Eigenvalue bounds for provably_physical(); the directions are PSD by construction (unit
+  // diagonal entries, Jv^T Jv + rho^2 Jw^T Jw) and bounds are non-negative (checked above).
+  auto extremes = [](const Eigen::MatrixXd& a, double& lo, double& hi) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(a, Eigen::EigenvaluesOnly);
+    lo = eig.eigenvalues().minCoeff();
+    hi = eig.eigenvalues().maxCoeff();
+  };
+  double lmax_k = 0;
+  extremes(base_.inertia, lmin_i_, lmax_i_);
+  extremes(base_.damping, lmin_d_, lmax_d_);
+  extremes(base_.stiffness, lmin_k_, lmax_k);
+  base_definite_ = lmin_i_ > 0 && lmin_d_ > 0 && lmin_k_ > 0;
+  norm_di_.resize(static_cast<Eigen::Index>(directions_.size()));
+  norm_dd_.resize(norm_di_.size());
+  for (std::size_t j = 0; j < directions_.size(); ++j) {
+    double lo = 0, hi = 0;
+    extremes(directions_[j].inertia, lo, hi);
+    norm_di_(static_cast<Eigen::Index>(j)) = std::max(std::abs(lo), std::abs(hi));
+    extremes(directions_[j].damping, lo, hi);
+    norm_dd_(static_cast<Eigen::Index>(j)) = std::max(std::abs(lo), std::abs(hi));
+  }
   mass_per_unit_ = Eigen::Map<Eigen::VectorXd>(mass.data(), static_cast<Eigen::Index>(mass.size()));
   weakness_per_unit_ = Eigen::Map<Eigen::VectorXd>(weakness.data(), static_cast<Eigen::Index>(weakness.size()));
 }
@@ -143,8 +169,20 @@ LimbModel DesignMap::apply(const Eigen::VectorXd& x) const {
   return m;
 }
 
+bool DesignMap::provably_physical(const Eigen::VectorXd& x) const {
+  if (!base_definite_ || x.size() != lower_.size()) return false;
+  if (!((x.array() >= lower_.array()).all() && (x.array() <= upper_.array()).all())) return false;
+  const ValidationOptions v;
+  const double lmax_i = lmax_i_ + norm_di_.dot(x), lmax_d = lmax_d_ + norm_dd_.dot(x);
+  const double safety = 10.0;
+  if (!(lmin_i_ / lmax_i > safety * v.definiteness_tolerance)) return false;
+  const double decay = std::min(lmin_d_ / (2 * lmax_i), lmin_k_ / lmax_d);
+  return decay > safety * v.stability_margin;
+}
+
 LimbModel DesignMap::apply_checked(const Eigen::VectorXd& x) const {
   LimbModel m = apply(x);
+  if (provably_physical(x)) return m;
   try {
     validate(m);
   } catch (const ModelError& e) {

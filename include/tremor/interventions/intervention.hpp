@@ -84,7 +84,15 @@ class DesignMap {
   /// The modified model (not validated).
   LimbModel apply(const Eigen::VectorXd& x) const;
   /// The modified model, validated: throws DesignError if it is unphysical (I indefinite, the
-  /// system unstable, a negative gain) with the reason.
+  /// system unstable, a negative gain) with the reason. validate()'s eigen-decompositions cost
+  /// more than the objective, so they are skipped where they provably pass: x within the bounds
+  /// (every direction adds a positive semi-definite term, or removes at most a whole gain) of a
+  /// base with I, D and K positive definite, where the bounds
+  ///   lambda_min(X(x)) >= lambda_min(X0),  lambda_max(X(x)) <= lambda_max(X0) + sum_j x_j |dX_j|_2
+  /// keep I's relative smallest eigenvalue above validate()'s tolerance, and every pole's real
+  /// part below -min(lambda_min(D) / (2 lambda_max(I)), lambda_min(K) / lambda_max(D)) (the
+  /// Rayleigh-quotient bound for the quadratic eigenproblem with I, D, K PD) stays below
+  /// -stability_margin; each with a safety factor of 10.
   LimbModel apply_checked(const Eigen::VectorXd& x) const;
 
   /// Added mass (kg) and weakness (sum of r_k times peak force, N) of a design vector; both affine.
@@ -96,6 +104,11 @@ class DesignMap {
   Design design_;
   std::vector<ModelDirection> directions_;
   Eigen::VectorXd mass_per_unit_, weakness_per_unit_;
+  Eigen::VectorXd lower_, upper_;
+  bool base_definite_ = false;  ///< I, D and K of the base model positive definite
+  double lmin_i_ = 0, lmax_i_ = 0, lmin_d_ = 0, lmax_d_ = 0, lmin_k_ = 0;
+  Eigen::VectorXd norm_di_, norm_dd_;  ///< spectral norms of each direction's dI, dD
+  bool provably_physical(const Eigen::VectorXd& x) const;
 };
 
 }  // namespace tremor
