@@ -33,7 +33,10 @@ std::string json_difference(const nlohmann::json& a, const nlohmann::json& b, do
   if (a.is_number() && b.is_number()) {
     const double x = a.get<double>(), y = b.get<double>();
     const double scale = std::max({std::abs(x), std::abs(y), 1e-300});
-    return std::abs(x - y) <= tolerance * scale ? "" : at + ": " + a.dump() + " vs " + b.dump();
+    // A peak's frequency is only determined to about sqrt(machine epsilon) relative: |G| is flat
+    // there, so round-off in |G| moves the golden-section search's answer by ~1e-8.
+    const double tol = at.rfind("/resonance_hz", 0) == 0 ? std::max(tolerance, 1e-6) : tolerance;
+    return std::abs(x - y) <= tol * scale ? "" : at + ": " + a.dump() + " vs " + b.dump();
   }
   if (a.type() != b.type()) return at + ": type differs";
   if (a.is_object()) {

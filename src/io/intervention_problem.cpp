@@ -48,6 +48,7 @@ DesignVariable read_variable(const Node& node, const std::string& name, const st
   v.unit = unit;
   if (node.json().is_number()) {
     v.value = node.non_negative_number();
+    if (name == "reduction" && v.value > 1.0) node.fail("a reduction of at most 1 (the whole gain)", num(v.value));
     v.lower = 0.0;
     v.upper = v.value;
     return v;

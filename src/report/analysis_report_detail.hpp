@@ -3,6 +3,8 @@
 // CSV files behind them. Every claim in the prose is computed from the StudyResult.
 #pragma once
 
+#include "report_text.hpp"
+
 #include "tremor/analysis/study.hpp"
 #include "tremor/report/plot.hpp"
 
@@ -67,23 +69,6 @@ struct Context {
 };
 Context make_context(const StudyResult& r);
 
-// ---- text ------------------------------------------------------------------------------------
-
-/// `digits` significant digits in fixed notation for 1e-3 <= |v| < 1e6, else scientific; "–" for
-/// NaN, "∞" for infinity.
-std::string sig(double v, int digits = 3);
-std::string fixed(double v, int decimals);
-/// Up to 4 significant digits, no trailing zeros ("5", "0.11", "12.25"): settings and frequencies.
-std::string plain(double v);
-std::string percent(double fraction, int decimals = 1);
-std::string join(const std::vector<std::string>& items, const std::string& separator = ", ");
-/// "a", "a and b", "a, b and c".
-std::string join_and(const std::vector<std::string>& items);
-std::string md_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
-/// CSV-safe label for a data column gnuplot reads (commas become semicolons).
-std::string csv_label(const std::string& label);
-/// Plural helper: "1 curve", "3 curves".
-std::string count_of(std::size_t count, const std::string& singular, const std::string& plural);
 /// Columns for a grid of `panels` panels about 1.6 times wider than tall overall.
 int grid_columns(std::size_t panels, double aspect = 1.6);
 

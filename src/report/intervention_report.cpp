@@ -4,6 +4,7 @@
 #include "tremor/report/intervention_report.hpp"
 
 #include "json_output.hpp"
+#include "report_text.hpp"
 #include "tremor/report/plot.hpp"
 
 #include <nlohmann/json.hpp>
@@ -28,56 +29,14 @@ constexpr double ratio_tolerance = 1e-9;  // |ratio - 1| below this counts as no
 
 // ---- text --------------------------------------------------------------------------------------
 
-std::string sig(double v, int digits = 3) {
-  if (std::isnan(v)) return "–";
-  if (std::isinf(v)) return v > 0 ? "∞" : "−∞";
-  if (v == 0) return "0";
-  char buf[64];
-  const double a = std::abs(v);
-  if (a >= 1e-3 && a < 1e6) {
-    const int decimals = std::max(0, digits - 1 - static_cast<int>(std::floor(std::log10(a))));
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  } else {
-    std::snprintf(buf, sizeof buf, "%.*e", digits - 1, v);
-  }
-  return buf;
-}
-
-std::string fixed(double v, int decimals) {
-  if (std::isnan(v)) return "–";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
+using report_detail::csv_label;
+using report_detail::fixed;
+using report_detail::join;
+using report_detail::join_and;
+using report_detail::md_table;
+using report_detail::sig;
 
 std::string hz(double f) { return format_number(f, 6); }
-
-std::string join(const std::vector<std::string>& items, const std::string& sep = ", ") {
-  std::string s;
-  for (std::size_t i = 0; i < items.size(); ++i) s += (i ? sep : "") + items[i];
-  return s;
-}
-
-std::string join_and(const std::vector<std::string>& items) {
-  if (items.empty()) return "";
-  if (items.size() == 1) return items[0];
-  std::vector<std::string> head(items.begin(), items.end() - 1);
-  return join(head) + " and " + items.back();
-}
-
-std::string md_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
-  std::ostringstream s;
-  s << "| " << join(header, " | ") << " |\n|";
-  for (std::size_t i = 0; i < header.size(); ++i) s << (i ? " ---: |" : " --- |");
-  s << "\n";
-  for (const auto& r : rows) s << "| " << join(r, " | ") << " |\n";
-  return s.str();
-}
-
-std::string csv_label(std::string s) {
-  std::replace(s.begin(), s.end(), ',', ';');
-  return s;
-}
 
 std::string band_text(const std::vector<double>& f) {
   if (f.empty()) return "no frequencies";

@@ -1,6 +1,6 @@
 #include "tremor/report/ranking_report.hpp"
 
-#include "analysis_report_detail.hpp"
+#include "report_text.hpp"
 #include "json_output.hpp"
 #include "tremor/report/plot.hpp"
 #include "tremor/response/frequency_response.hpp"
