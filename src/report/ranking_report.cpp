@@ -172,6 +172,10 @@ void write_ranking_report(const InterventionProblem& problem, const SearchResult
     chart.colours = {palette_colour(Palette::okabe_ito, 1)};
     Axis y;
     y.label = "reduction of the objective (%)";
+    // Bars start at zero (or below, for placements that make tremor worse).
+    double lowest = 0;
+    for (std::size_t k = 0; k < r.placements.size() && k < options.table_rows; ++k) lowest = std::min(lowest, r.placements[k].reduction_percent);
+    y.range = "[" + format_number(1.1 * lowest, 6) + ":*]";
     Panel panel = bar_chart_panel(chart, "Tremor reduction per placement (best " + std::to_string(std::min(options.table_rows, r.placements.size())) + ")", y);
     panel.settings += "set xtics rotate by -60 left font \",8\"\nset bmargin 12\n";
     Figure fig{"fig_reduction", 1100, 600, panel_script(panel), {"reduction.csv"}, "reduction of the objective per placement"};
@@ -184,6 +188,9 @@ void write_ranking_report(const InterventionProblem& problem, const SearchResult
     const std::size_t n = problem.model.dof_names.size();
     mp.columns = 4;
     mp.rows = static_cast<int>((n + 3) / 4);
+    mp.top = 0.88;
+    mp.bottom = 0.09;
+    mp.y_spacing = 0.16;
     const auto colours = palette_colours(Palette::okabe_ito, n);
     for (std::size_t i = 0; i < n; ++i) {
       Panel p;
