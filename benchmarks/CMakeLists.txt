@@ -7,3 +7,8 @@ target_link_libraries(tremor_benchmarks PRIVATE tremor_core benchmark::benchmark
 target_compile_options(tremor_benchmarks PRIVATE -Wall -Wextra -Wpedantic)
 # The default model is found relative to the source tree when no --model is given.
 target_compile_definitions(tremor_benchmarks PRIVATE TREMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Optimiser layer: evaluations per second and the wall time of the default problem's search.
+add_executable(tremor_optimise_benchmarks optimise_benchmark.cpp)
+target_link_libraries(tremor_optimise_benchmarks PRIVATE tremor_core benchmark::benchmark)
+target_compile_definitions(tremor_optimise_benchmarks PRIVATE TREMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -33,7 +33,9 @@ namespace {
 // Flop count of one frequency point, derived for the algorithm ResponseWorkspace::full uses.
 // Real flops; a complex multiply-add counts 8 (4 multiplies, 4 adds), a complex multiply 6, a
 // complex times a real 2, a complex reciprocal 1/(a+jb) = (a-jb)/(a^2+b^2) 6 (3 for a^2+b^2,
-// 1 division, 2 scalings). Pivot search is comparisons and is not counted (LAPACK's convention).
+// 1 division, 2 scalings). Only the arithmetic the mathematics needs is counted: not the pivot
+// checks (comparisons, as in LAPACK's counts), not the padding lanes of vectors, not the
+// kernel's bookkeeping (the next pivot computed twice, U's rows divided by their diagonal).
 struct FlopCount {
   double dynamic_stiffness = 0;  // Z = K - w^2 I + j w D
   double excitation_gains = 0;   // C_k / ((1 + j w t1)(1 + j w t2)), every muscle
@@ -46,8 +48,9 @@ struct FlopCount {
 FlopCount response_flop_count(double n, double m) {
   FlopCount c;
   c.dynamic_stiffness = 1 + 3 * n * n;  // w^2 once; per entry a multiply and a subtract (real), a multiply (imaginary)
-  // (1 + j a)(1 + j b) = (1 - ab) + j(a + b), a = w t1, b = w t2: 5; its reciprocal 6; times C_k 2.
-  c.excitation_gains = m * (5 + 6 + 2);
+  // d = (1 + j a)(1 + j b) = (1 - ab) + j(a + b), a = w t1, b = w t2: 5; |d|^2: 3; C_k / |d|^2: 1;
+  // times conj(d): 2.
+  c.excitation_gains = m * (5 + 3 + 1 + 2);
   c.right_hand_side = 2 * n * m;
   // Step k leaves r = n-1-k rows below the pivot: r multipliers (complex multiply by the pivot's
   // reciprocal) and an r x r rank-1 update (complex multiply-adds); plus n pivot reciprocals
@@ -132,16 +135,16 @@ std::vector<double> angular_frequency_grid(const Options& o) {
   return omegas;
 }
 
+// One iteration is the whole grid, each point's G into its own preallocated matrix (as NumPy fills
+// its (frequencies, 7, 15) array), one core, nothing allocated inside the loop.
 template <class Evaluator>
 void run_sweep(benchmark::State& state, const LimbModel& model, const std::vector<double>& omegas, double flops) {
   Evaluator evaluator(model);
-  Eigen::MatrixXcd g(model.dof_count(), model.muscle_count());
+  std::vector<Eigen::MatrixXcd> g(omegas.size(), Eigen::MatrixXcd(model.dof_count(), model.muscle_count()));
   for (auto _ : state) {
-    for (double w : omegas) {
-      evaluator.full(model, w, g);
-      benchmark::DoNotOptimize(g.data());
-      benchmark::ClobberMemory();
-    }
+    for (std::size_t f = 0; f < omegas.size(); ++f) evaluator.full(model, omegas[f], g[f]);
+    benchmark::DoNotOptimize(g.data());
+    benchmark::ClobberMemory();
   }
   const double points = static_cast<double>(omegas.size()) * static_cast<double>(state.iterations());
   state.counters["seconds_per_point"] =

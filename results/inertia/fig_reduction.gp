@@ -14,6 +14,7 @@ do for [terminal_index = 1:2] {
   set grid back lc rgb "#e4e4e4" lw 1 dt 1
   set title "Tremor reduction per placement (best 7)"
   set ylabel "reduction of the objective (%)"
+  set yrange [0:*]
   unset key
   set style data histograms
   set style histogram clustered gap 1

@@ -6,7 +6,7 @@ do for [terminal_index = 1:2] {
   if (terminal_index == 1) { set terminal svg size 1200,660 fixed noenhanced font "Arial,11" background rgb "white"; set output "fig_tremor_band.svg" }
   if (terminal_index == 2) { set terminal pngcairo size 1200,660 noenhanced font "Arial,10" background rgb "white"; set output "fig_tremor_band.png" }
   reset
-  set multiplot layout 2,4 rowsfirst title "Tremor per DOF across the band: baseline (dashed) and best placement (solid)" margins 0.08,0.98,0.08,0.93 spacing 0.05,0.08
+  set multiplot layout 2,4 rowsfirst title "Tremor per DOF across the band: baseline (dashed) and best placement (solid)" margins 0.08,0.98,0.09,0.88 spacing 0.05,0.16
   reset
   set datafile separator comma
   set datafile missing "nan"

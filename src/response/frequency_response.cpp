@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 #include <utility>
@@ -55,16 +56,19 @@ Eigen::MatrixXcd dynamic_stiffness(const LimbModel& model, double omega) {
 // ---------------------------------------------------------------------------------------------
 // The response kernel. A frequency point of the 7 x 15 model is ~7 kflop, so Eigen's dynamic-size
 // PartialPivLU (pointer chasing, scalar complex arithmetic, a separate solve pass) spends most of
-// its time outside arithmetic. Here every row of [Z | B] is a few blocks of 8 doubles with real and
-// imaginary parts apart, and each row operation of the elimination and back substitution is a
-// handful of vector multiply-adds over whole blocks.
+// its time outside arithmetic. Here the numbers are laid out in blocks of 8 doubles, real and
+// imaginary parts apart, so that row and column operations are a few vector multiply-adds.
 //
-// At this size the elimination is bound by its chain of dependent steps (pivot -> reciprocal ->
-// multipliers -> updated next column -> next pivot), so the kernel first tries the previous
-// call's pivot order: the rows are stored in that order and step k checks, off the chain, that its
-// pivot is still the largest candidate; only if a check fails is the elimination redone with the
-// search. Along a frequency sweep the order rarely changes. Either way the pivots satisfy partial
-// pivoting on the current Z.
+// Two kernels. Any size: Gaussian elimination with partial pivoting on the rows of [Z | B] in
+// memory, the pivot searched at every step. Up to 8 DOFs and 16 columns of B (the 7 x 15 model),
+// the one that normally runs: the previous call's pivot order is tried. Z is then held by columns
+// in registers, its rows in that order, and step k's pivot is row k; every multiplier is checked
+// to be at most 1 in modulus (no candidate larger than its pivot), and only if a check fails is
+// the point redone by the searching kernel. Along a frequency sweep the order rarely changes.
+// Either way the pivots satisfy partial pivoting on the current Z.
+//
+// The model's matrices are laid out once per workspace; every call compares them with the model
+// it is given (all 252 numbers, exactly) and lays them out again if they differ.
 
 namespace {
 
@@ -99,8 +103,8 @@ struct VectorWidth<Vector8> {
 #endif
 
 // Everything below is always inlined into a function compiled for V's instruction set, so the
-// calling convention of vector arguments (what -Wpsabi warns about) never matters.
-#pragma GCC diagnostic push
+// calling convention of vector arguments (what -Wpsabi warns about) never matters. (Not popped:
+// GCC reports these at the end of the file.)
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 // memcpy keeps the aliasing rules (the storage is double) and compiles to one vector move.
@@ -139,20 +143,26 @@ struct KernelArguments {
   int columns = 0;     // columns of B
   int z_blocks = 0;    // blocks of a row's Z part
   int rhs_blocks = 0;  // blocks of a row's B part
+  int row_blocks = 0;  // blocks from one storage row part to the next (>= z_blocks + rhs_blocks)
   double omega = 0;
   bool apply_gains = false;            // B = M diag(G1) rather than the source rows as they are
   const double* z_source = nullptr;    // row i: K, I, D blocks
+  const double* z_columns = nullptr;   // n <= 8: column j: K, I, D blocks, rows in pivot_rows' order
   const double* rhs_source = nullptr;  // row i: rhs_blocks blocks (M or identity)
-  double* muscles = nullptr;           // work: t1, t2, C blocks (when apply_gains)
+  const double* muscles = nullptr;     // t1, t2, C blocks, as laid out with the matrices
   double* gains = nullptr;             // out: real then imaginary blocks of G1 (when apply_gains)
   Complex* gains_out = nullptr;        // out: the same as m complex numbers
-  double* rows = nullptr;              // work: the augmented rows, 2 n (z_blocks + rhs_blocks) blocks
+  double* rows = nullptr;              // work and out: the storage rows, 2 n row_blocks blocks
   int* pivot_rows = nullptr;           // in (order to try) and out: row of Z chosen at step k
   int* storage_rows = nullptr;         // out: storage row of step k
-  double* lower = nullptr;             // out: 2 n n
+  double* lower = nullptr;             // out: L by steps: real parts of step k's multipliers at
+                                       // 2 k lower_stride (by storage row), imaginary ones after
+  int lower_stride = 0;
+  bool* upper_by_columns = nullptr;    // out: whether `rows` holds U by columns (else by rows)
   double* pivot_inverse = nullptr;     // out: 2 n
   Complex* out = nullptr;              // out: the n x columns solution, column-major
-  const Muscle* muscle_list = nullptr;  // when apply_gains: t1, t2, C are gathered into `muscles`
+  const Muscle* muscle_list = nullptr;  // the model's muscles, compared with `muscles`
+  int muscle_count = 0;
   // The model's K, I, D, M against the ones the layout was made from (same shapes, checked before).
   const double* seen[4] = {};
   const double* now[4] = {};
@@ -199,12 +209,6 @@ template <class V>
 TREMOR_ALWAYS_INLINE void excitation_gains_with(const KernelArguments& a, int count) {
   constexpr int W = VectorWidth<V>::value;
   const double w = a.omega;
-  for (int col = 0; col < a.columns; ++col) {
-    const Muscle& mu = a.muscle_list[col];
-    a.muscles[col] = mu.t1_s;
-    a.muscles[count + col] = mu.t2_s;
-    a.muscles[2 * count + col] = mu.peak_force_n;
-  }
   for (int o = 0; o < count; o += W) {
     const V x = w * load<V>(a.muscles + o), y = w * load<V>(a.muscles + count + o);
     const V c = load<V>(a.muscles + 2 * count + o);
@@ -220,20 +224,72 @@ TREMOR_ALWAYS_INLINE void excitation_gains_with(const KernelArguments& a, int co
   }
 }
 
-// Whether seen[m][0, count[m]) == now[m][0, count[m]), entry by entry, for the 4 matrices m.
+#if defined(__GNUC__)
+// Vectors of 64-bit integers as wide as V.
+template <class V>
+struct BitsOf;
+typedef std::uint64_t Bits2 __attribute__((vector_size(16)));
+typedef std::uint64_t Bits4 __attribute__((vector_size(32)));
+typedef std::uint64_t Bits8 __attribute__((vector_size(64)));
+template <>
+struct BitsOf<Vector2> {
+  using type = Bits2;
+};
+template <>
+struct BitsOf<Vector4> {
+  using type = Bits4;
+};
+template <>
+struct BitsOf<Vector8> {
+  using type = Bits8;
+};
+#endif
+
+// Whether seen[m][0, count[m]) and now[m][0, count[m]) hold the same bits for the 4 matrices m
+// (K, I, D, M): an exact test, as integer operations (cheaper than floating-point comparisons),
+// into one accumulator reduced once.
 template <class V>
 TREMOR_ALWAYS_INLINE bool same_matrices_with(const double* const* seen, const double* const* now, const int* count) {
   constexpr int W = VectorWidth<V>::value;
-  bool same = true;
+  std::uint64_t differ = 0;
+#if defined(__GNUC__)
   if constexpr (W > 1) {
-    auto differ = V{} != V{};
-    for (int m = 0; m < 4; ++m)
-      for (int o = 0; o + W <= count[m]; o += W) differ |= load<V>(seen[m] + o) != load<V>(now[m] + o);
-    for (int c = 0; c < W; ++c) same &= differ[c] == 0;
+    using Bits = typename BitsOf<V>::type;
+    Bits x = {}, y = {};
+    for (int m = 0; m < 4; ++m) {
+      const double* a = seen[m];
+      const double* b = now[m];
+      int o = 0;
+      for (; o + 2 * W <= count[m]; o += 2 * W) {
+        x |= load<Bits>(a + o) ^ load<Bits>(b + o);
+        y |= load<Bits>(a + o + W) ^ load<Bits>(b + o + W);
+      }
+      for (; o + W <= count[m]; o += W) x |= load<Bits>(a + o) ^ load<Bits>(b + o);
+      for (; o < count[m]; ++o) differ |= load<std::uint64_t>(a + o) ^ load<std::uint64_t>(b + o);
+    }
+    x |= y;
+    for (int c = 0; c < W; ++c) differ |= x[c];
+    return differ == 0;
   }
+#endif
   for (int m = 0; m < 4; ++m)
-    for (int o = count[m] - count[m] % W; o < count[m]; ++o) same &= seen[m][o] == now[m][o];
-  return same;
+    for (int o = 0; o < count[m]; ++o) differ |= load<std::uint64_t>(seen[m] + o) ^ load<std::uint64_t>(now[m] + o);
+  return differ == 0;
+}
+
+// Whether the model the kernel was handed still has the numbers its layout was made from.
+template <class V>
+TREMOR_ALWAYS_INLINE bool layout_is_current(const KernelArguments& a) {
+  bool same = same_matrices_with<V>(a.seen, a.now, a.counts);
+  const int lanes = block_lanes * ((a.muscle_count + block_lanes - 1) / block_lanes);
+  std::uint64_t differ = 0;
+  for (int k = 0; k < a.muscle_count; ++k) {
+    const Muscle& mu = a.muscle_list[k];
+    differ |= (load<std::uint64_t>(&mu.t1_s) ^ load<std::uint64_t>(a.muscles + k)) |
+              (load<std::uint64_t>(&mu.t2_s) ^ load<std::uint64_t>(a.muscles + lanes + k)) |
+              (load<std::uint64_t>(&mu.peak_force_n) ^ load<std::uint64_t>(a.muscles + 2 * lanes + k));
+  }
+  return same && differ == 0;
 }
 
 // ----- Any size: rows in memory, the pivot searched at every step. --------------------------------
@@ -245,7 +301,9 @@ template <class V>
 TREMOR_ALWAYS_INLINE void eliminate_and_solve_searching(const KernelArguments& a) {
   constexpr int W = VectorWidth<V>::value;
   const int n = a.n, zb = a.z_blocks, bb = a.rhs_blocks;
-  const int row_doubles = block_lanes * (zb + bb), z_doubles = block_lanes * zb, rhs_doubles = block_lanes * bb;
+  const int row_doubles = block_lanes * a.row_blocks;  // from one row part to the next
+  const int used_doubles = block_lanes * (zb + bb);   // of which in use
+  const int z_doubles = block_lanes * zb, rhs_doubles = block_lanes * bb;
   double* const rows = a.rows;
   const auto real_row = [&](int s) { return rows + 2 * s * row_doubles; };
   const auto imag_row = [&](int s) { return rows + (2 * s + 1) * row_doubles; };
@@ -271,6 +329,7 @@ TREMOR_ALWAYS_INLINE void eliminate_and_solve_searching(const KernelArguments& a
     }
   }
 
+  *a.upper_by_columns = false;
   for (int i = 0; i < n; ++i) pivot_rows[i] = i;
   for (int k = 0; k < n; ++k) {
     int best = k;
@@ -298,10 +357,10 @@ TREMOR_ALWAYS_INLINE void eliminate_and_solve_searching(const KernelArguments& a
       double* im = imag_row(i);
       const double ar = re[k], ai = im[k];
       const double lr = ar * vr - ai * vi, li = ar * vi + ai * vr;
-      a.lower[2 * (i * n + k)] = lr;
-      a.lower[2 * (i * n + k) + 1] = li;
+      a.lower[2 * k * a.lower_stride + i] = lr;
+      a.lower[(2 * k + 1) * a.lower_stride + i] = li;
       // row_i -= l row_p
-      for (int o = first; o < row_doubles; o += W) {
+      for (int o = first; o < used_doubles; o += W) {
         const V qr = load<V>(pr_row + o), qi = load<V>(pi_row + o);
         store(re + o, load<V>(re + o) - lr * qr + li * qi);
         store(im + o, load<V>(im + o) - lr * qi - li * qr);
@@ -316,7 +375,7 @@ TREMOR_ALWAYS_INLINE void eliminate_and_solve_searching(const KernelArguments& a
     double* re = real_row(p);
     double* im = imag_row(p);
     const double vr = a.pivot_inverse[2 * k], vi = a.pivot_inverse[2 * k + 1];
-    for (int o = z_doubles; o < row_doubles; o += W) {
+    for (int o = z_doubles; o < used_doubles; o += W) {
       V re_a = load<V>(re + o), im_a = load<V>(im + o);
       V re_b = splat<V>(0.0), im_b = splat<V>(0.0);
       for (int j = n - 1; j > k; --j) {
@@ -348,16 +407,11 @@ TREMOR_ALWAYS_INLINE void eliminate_and_solve_searching(const KernelArguments& a
 
 // ----- Up to 8 DOFs and 16 columns, with the previous pivot order. -------------------------------
 //
-// Every loop is unrolled to 8 rows (rows past n are skipped by branches that always go the same
-// way), so every index is a constant and rows live in registers. Storage row s is Z's row
-// pivot_rows[s], so step k's pivot is row k; the result is false, and the evaluation is to be
-// redone by eliminate_and_solve_searching, if some step's pivot is not (one of) the largest |z|^2
-// of its column. That check is a comparison per entry, off the chain of dependent steps (pivot ->
-// reciprocal -> multipliers -> next column -> next pivot) that bounds the time at this size.
-//
-// Z is eliminated first, alone (its 8 rows fit in registers); B then goes through the same row
-// operations (the multipliers are read back as broadcasts) and the back substitution, 8 columns
-// at a time, and its rows are written out transposed.
+// Storage row s is Z's row pivot_rows[s], so step k's pivot is row k; the result is
+// pivots_changed, and the evaluation is to be redone by eliminate_and_solve_searching, if some
+// multiplier exceeds 1 in modulus, i.e. some candidate was larger than its step's pivot. That
+// check is off the chain of dependent steps (pivot -> reciprocal -> multipliers -> next pivot)
+// that bounds the time at this size.
 #if defined(__clang__)
 #define TREMOR_UNROLL _Pragma("unroll")
 #elif defined(__GNUC__)
@@ -396,7 +450,7 @@ TREMOR_ALWAYS_INLINE void write_columns(const V (&re)[8][8 / VectorWidth<V>::val
         double column[16];
         store(column, low);
         store(column + 8, high);
-        std::memcpy(to, column, static_cast<std::size_t>(column_stride) * sizeof(double));
+        for (int k = 0; k < n; ++k) std::memcpy(to + 2 * k, column + 2 * k, 2 * sizeof(double));
       }
     }
     return;
@@ -420,75 +474,149 @@ TREMOR_ALWAYS_INLINE void write_columns(const V (&re)[8][8 / VectorWidth<V>::val
   }
 }
 
+// Masks for step k: 8 lanes loaded from offset 7 - k are 1 exactly past lane k (first table) or
+// exactly at lane k (second).
+alignas(64) constexpr double lanes_after_table[16] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1};
+alignas(64) constexpr double lane_at_table[16] = {0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0};
+
+// The larger of x and y, lane by lane for vectors.
+template <class V>
+TREMOR_ALWAYS_INLINE V larger(const V& x, const V& y) {
+  return x > y ? x : y;
+}
+
 template <class V>
 TREMOR_ALWAYS_INLINE Outcome eliminate_and_solve_small(const KernelArguments& a) {
   constexpr int W = VectorWidth<V>::value;
-  constexpr int R = 8;        // rows unrolled to
-  constexpr int PV = 8 / W;   // vectors per 8 doubles (a row's Z part)
-  constexpr int BV = 16 / W;  // vectors of a row's B part (two blocks)
+  constexpr int R = 8;                 // rows and columns unrolled to
+  constexpr int PV = block_lanes / W;  // vectors per block (8 rows of a column, 8 columns of B)
   const int n = a.n, source_doubles = block_lanes * a.rhs_blocks;  // rhs_blocks is 1 or 2
-  const int row_doubles = block_lanes * (1 + a.rhs_blocks);
+  const int stride = block_lanes * a.row_blocks;  // one part of a storage row to the next
   const double w = a.omega, w2 = w * w;
   const int* const pivot_rows = a.pivot_rows;
   double* const lower = a.lower;
+  double* const rows = a.rows;
 
-  // [Z | B]'s rows in the order to try, B = M diag(G1) (or M, or I).
+  // B = M diag(G1) (or M, or I) in the same row order, 16 columns (zeros past the source's),
+  // into the storage rows' B parts. It does not wait for the elimination below and is issued
+  // first, so that its division and loads overlap the elimination's chain.
   if (a.apply_gains) excitation_gains_with<V>(a, source_doubles);
-  V gr[BV], gi[BV];
-  TREMOR_UNROLL for (int v = 0; v < BV; ++v) {
-    const bool used = v * W < source_doubles;
-    gr[v] = a.apply_gains && used ? load<V>(a.gains + v * W) : splat<V>(a.apply_gains ? 0.0 : 1.0);
-    gi[v] = a.apply_gains && used ? load<V>(a.gains + source_doubles + v * W) : splat<V>(0.0);
-  }
-  V zr[R][PV] = {}, zi[R][PV] = {}, br[R][BV] = {}, bi[R][BV] = {};
   TREMOR_UNROLL for (int s = 0; s < R; ++s) {
     if (s >= n) break;
-    const double* source = a.z_source + 3 * pivot_rows[s] * block_lanes;
-    TREMOR_UNROLL for (int v = 0; v < PV; ++v) {
-      zr[s][v] = load<V>(source + v * W) - w2 * load<V>(source + block_lanes + v * W);
-      zi[s][v] = w * load<V>(source + 2 * block_lanes + v * W);
-    }
-    const double* rhs = a.rhs_source + pivot_rows[s] * source_doubles;
-    TREMOR_UNROLL for (int v = 0; v < BV; ++v) {
-      if (v * W >= source_doubles) break;
-      const V r = load<V>(rhs + v * W);
-      br[s][v] = r * gr[v];
-      bi[s][v] = r * gi[v];
+    const double* source = a.rhs_source + pivot_rows[s] * source_doubles;
+    double* re = rows + 2 * s * stride + block_lanes;
+    double* im = re + stride;
+    TREMOR_UNROLL for (int o = 0; o < 2 * block_lanes; o += W) {
+      const bool used = o < source_doubles;
+      const V r = used ? load<V>(source + o) : splat<V>(0.0);
+      store(re + o, a.apply_gains && used ? r * load<V>(a.gains + o) : r);
+      store(im + o, a.apply_gains && used ? r * load<V>(a.gains + source_doubles + o) : splat<V>(0.0));
     }
   }
 
-  // Elimination. The chain from one pivot to the next is kept short: l = a conj(u) / |u|^2 does not
-  // wait for the division to start, and the next pivot is computed at once as a scalar (the same
-  // expression as its lane of the row update, which nothing reads afterwards).
-  bool pivots_hold = true;
-  double next_ur = 0, next_ui = 0;
+  // Z by columns, its rows in the order to try (lane s of a column is Z's row pivot_rows[s]), in
+  // registers: a column operation of the elimination then updates every row at once, and the
+  // multipliers of a step are one vector. Every loop over columns is unrolled to 8 and skips those
+  // past n, so that every index is a constant.
+  V cr[R][PV] = {}, ci[R][PV] = {};
+  TREMOR_UNROLL for (int j = 0; j < R; ++j) {
+    if (j >= n) break;
+    const double* source = a.z_columns + 3 * j * block_lanes;
+    TREMOR_UNROLL for (int v = 0; v < PV; ++v) {
+      cr[j][v] = load<V>(source + v * W) - w2 * load<V>(source + block_lanes + v * W);
+      ci[j][v] = w * load<V>(source + 2 * block_lanes + v * W);
+    }
+  }
+
+  // Step k: multipliers l = column k / U(k, k) below the pivot (zero above), then every later
+  // column j -= l Z(k, j). The chain from one pivot to the next bounds the time, so the next
+  // pivot is computed at once as a scalar, u' = z(k+1, k+1) - (z(k+1, k) z(k, k+1)) conj(u) /
+  // |u|^2: the product of the two entries and its product with conj(u) are ready by the time the
+  // division is, leaving one multiply-add after it. (Its lane of the column update is the same
+  // quantity, rounded differently, and is never read.)
+  V worst[PV] = {}, inverse_re[PV] = {}, inverse_im[PV] = {};
+  double next_ur = lane_of(cr[0][0], 0), next_ui = lane_of(ci[0][0], 0);
   TREMOR_UNROLL for (int k = 0; k < R; ++k) {
     if (k >= n) break;
-    const double ur = k == 0 ? lane_of(zr[0][0], 0) : next_ur;
-    const double ui = k == 0 ? lane_of(zi[0][0], 0) : next_ui;
+    const double ur = next_ur, ui = next_ui;
     const double magnitude2 = ur * ur + ui * ui;
     if (!(std::isnormal(magnitude2) && magnitude2 < 1e300)) [[unlikely]]
       return Outcome::pivots_changed;  // the searching kernel's scaled division deals with it
     const double scale = 1.0 / magnitude2;
-    a.pivot_inverse[2 * k] = ur * scale;
-    a.pivot_inverse[2 * k + 1] = -ui * scale;
+    const double vr = ur * scale, vi = -ui * scale;
+    a.pivot_inverse[2 * k] = vr;
+    a.pivot_inverse[2 * k + 1] = vi;
+    if (k + 1 < R && k + 1 < n) {
+      const int j = k + 1;
+      const double zr = lane_of(cr[k][j / W], j % W), zi = lane_of(ci[k][j / W], j % W);  // z(k+1, k)
+      const double yr = lane_of(cr[j][k / W], k % W), yi = lane_of(ci[j][k / W], k % W);  // z(k, k+1)
+      const double pr = zr * yr - zi * yi, pi = zr * yi + zi * yr;
+      const double qr = pr * ur + pi * ui, qi = pi * ur - pr * ui;
+      next_ur = lane_of(cr[j][j / W], j % W) - qr * scale;
+      next_ui = lane_of(ci[j][j / W], j % W) - qi * scale;
+    }
+    V lr[PV], li[PV];
+    TREMOR_UNROLL for (int v = 0; v < PV; ++v) {
+      const V below = load<V>(lanes_after_table + 7 - k + v * W);
+      lr[v] = (cr[k][v] * vr - ci[k][v] * vi) * below;
+      li[v] = (cr[k][v] * vi + ci[k][v] * vr) * below;
+      store(lower + 2 * k * block_lanes + v * W, lr[v]);
+      store(lower + (2 * k + 1) * block_lanes + v * W, li[v]);
+      worst[v] = larger(worst[v], lr[v] * lr[v] + li[v] * li[v]);
+      const V at = load<V>(lane_at_table + 7 - k + v * W);
+      inverse_re[v] = inverse_re[v] + vr * at;
+      inverse_im[v] = inverse_im[v] + vi * at;
+    }
+    TREMOR_UNROLL for (int j = k + 1; j < R; ++j) {
+      if (j >= n) break;
+      const double zr = lane_of(cr[j][k / W], k % W), zi = lane_of(ci[j][k / W], k % W);  // Z(k, j)
+      TREMOR_UNROLL for (int v = 0; v < PV; ++v) {
+        const V nr = cr[j][v] - lr[v] * zr + li[v] * zi;
+        ci[j][v] = ci[j][v] - lr[v] * zi - li[v] * zr;
+        cr[j][v] = nr;
+      }
+    }
+  }
+  // The work below does not wait for that chain and, coming after it in the program, runs in its
+  // shadow. First whether the layout still matches the model, and whether the pivots held: every
+  // |l| <= 1 (up to rounding), i.e. no candidate was larger than its step's pivot.
+  if (!layout_is_current<V>(a)) return Outcome::layout_stale;
+  bool pivots_hold = true;
+  TREMOR_UNROLL for (int v = 0; v < PV; ++v)
+    TREMOR_UNROLL for (int c = 0; c < W; ++c) pivots_hold &= lane_of(worst[v], c) <= 1.0 + 1e-12;
+  if (!pivots_hold) return Outcome::pivots_changed;
+
+  // U by columns as it is, for solve() (column j's real part at 2 j stride, row k of U in lane k;
+  // storage row s is step s), and divided by its diagonal for the back substitution below.
+  *a.upper_by_columns = true;
+  double scaled_upper[R][2][block_lanes];
+  TREMOR_UNROLL for (int j = 0; j < R; ++j) {
+    if (j >= n) break;
+    a.storage_rows[j] = j;
+    TREMOR_UNROLL for (int v = 0; v < PV; ++v) {
+      store(rows + 2 * j * stride + v * W, cr[j][v]);
+      store(rows + (2 * j + 1) * stride + v * W, ci[j][v]);
+      store(scaled_upper[j][0] + v * W, inverse_re[v] * cr[j][v] - inverse_im[v] * ci[j][v]);
+      store(scaled_upper[j][1] + v * W, inverse_im[v] * cr[j][v] + inverse_re[v] * ci[j][v]);
+    }
+  }
+
+  // B, all 16 columns at once (two independent chains in flight): the elimination's row operations
+  // (the multipliers read back as broadcasts), then the back substitution, then the columns out.
+  constexpr int BV = 2 * PV;
+  V br[R][BV] = {}, bi[R][BV] = {};
+  TREMOR_UNROLL for (int s = 0; s < R; ++s) {
+    if (s >= n) break;
+    TREMOR_UNROLL for (int v = 0; v < BV; ++v) {
+      br[s][v] = load<V>(rows + 2 * s * stride + block_lanes + v * W);
+      bi[s][v] = load<V>(rows + (2 * s + 1) * stride + block_lanes + v * W);
+    }
+  }
+  TREMOR_UNROLL for (int k = 0; k < R; ++k) {
+    if (k >= n) break;
     TREMOR_UNROLL for (int t = k + 1; t < R; ++t) {
       if (t >= n) break;
-      const double ar = lane_of(zr[t][k / W], k % W), ai = lane_of(zi[t][k / W], k % W);
-      pivots_hold &= ar * ar + ai * ai <= magnitude2;
-      const double lr = (ar * ur + ai * ui) * scale, li = (ai * ur - ar * ui) * scale;
-      lower[2 * (t * n + k)] = lr;
-      lower[2 * (t * n + k) + 1] = li;
-      if (t == k + 1) {
-        const double pr = lane_of(zr[k][t / W], t % W), pi = lane_of(zi[k][t / W], t % W);
-        next_ur = lane_of(zr[t][t / W], t % W) - lr * pr + li * pi;
-        next_ui = lane_of(zi[t][t / W], t % W) - lr * pi - li * pr;
-      }
-      TREMOR_UNROLL for (int v = 0; v < PV; ++v) {
-        const V nr = zr[t][v] - lr * zr[k][v] + li * zi[k][v];
-        zi[t][v] = zi[t][v] - lr * zi[k][v] - li * zr[k][v];
-        zr[t][v] = nr;
-      }
+      const double lr = lower[2 * k * block_lanes + t], li = lower[(2 * k + 1) * block_lanes + t];
       TREMOR_UNROLL for (int v = 0; v < BV; ++v) {
         const V nr = br[t][v] - lr * br[k][v] + li * bi[k][v];
         bi[t][v] = bi[t][v] - lr * bi[k][v] - li * br[k][v];
@@ -496,24 +624,9 @@ TREMOR_ALWAYS_INLINE Outcome eliminate_and_solve_small(const KernelArguments& a)
       }
     }
   }
-  // Checked only now, so that the comparison runs alongside the elimination's chain.
-  if (!same_matrices_with<V>(a.seen, a.now, a.counts)) return Outcome::layout_stale;
-  if (!pivots_hold) return Outcome::pivots_changed;
-
-  // U, for solve(): storage row s is step s.
-  double* const rows = a.rows;
-  TREMOR_UNROLL for (int s = 0; s < R; ++s) {
-    if (s >= n) break;
-    a.storage_rows[s] = s;
-    TREMOR_UNROLL for (int v = 0; v < PV; ++v) {
-      store(rows + 2 * s * row_doubles + v * W, zr[s][v]);
-      store(rows + (2 * s + 1) * row_doubles + v * W, zi[s][v]);
-    }
-  }
-
-  // x_k = y_k / U(k, k) - sum_{j > k} (U(k, j) / U(k, k)) x_j from the last row up. Dividing y_k
-  // and U's row first keeps that product out of the chain from x_{k+1} to x_k; the newest x_{k+1}
-  // comes last, and the terms' real and imaginary products go to separate accumulators.
+  // x_k = y_k / U(k, k) - sum_{j > k} (U(k, j) / U(k, k)) x_j from the last row up. With y_k and
+  // U's row divided beforehand, the chain from x_{k+1} to x_k is one multiply-add; the newest
+  // x_{k+1} comes last, and the real and imaginary products go to separate accumulators.
   TREMOR_UNROLL for (int k = R - 1; k >= 0; --k) {
     if (k >= n) continue;
     const double vr = a.pivot_inverse[2 * k], vi = a.pivot_inverse[2 * k + 1];
@@ -526,8 +639,7 @@ TREMOR_ALWAYS_INLINE Outcome eliminate_and_solve_small(const KernelArguments& a)
     }
     TREMOR_UNROLL for (int j = R - 1; j > k; --j) {
       if (j >= n) continue;
-      const double pr = lane_of(zr[k][j / W], j % W), pi = lane_of(zi[k][j / W], j % W);
-      const double ur = pr * vr - pi * vi, ui = pr * vi + pi * vr;
+      const double ur = scaled_upper[j][0][k], ui = scaled_upper[j][1][k];
       TREMOR_UNROLL for (int v = 0; v < BV; ++v) {
         re_a[v] = re_a[v] - ur * br[j][v];
         re_b[v] = re_b[v] + ui * bi[j][v];
@@ -540,17 +652,15 @@ TREMOR_ALWAYS_INLINE Outcome eliminate_and_solve_small(const KernelArguments& a)
       bi[k][v] = im_a[v] + im_b[v];
     }
   }
-
-  // The solution, 8 columns at a time.
   TREMOR_UNROLL for (int half = 0; half < 2; ++half) {
     if (half * block_lanes >= a.columns) break;
-    V hr[R][PV], hi[R][PV];
-    TREMOR_UNROLL for (int k = 0; k < R; ++k)
+    V xr[R][PV], xi[R][PV];
+    TREMOR_UNROLL for (int s = 0; s < R; ++s)
       TREMOR_UNROLL for (int v = 0; v < PV; ++v) {
-        hr[k][v] = br[k][half * PV + v];
-        hi[k][v] = bi[k][half * PV + v];
+        xr[s][v] = br[s][half * PV + v];
+        xi[s][v] = bi[s][half * PV + v];
       }
-    write_columns<V>(hr, hi, n, half * block_lanes, a.columns, reinterpret_cast<double*>(a.out));
+    write_columns<V>(xr, xi, n, half * block_lanes, a.columns, reinterpret_cast<double*>(a.out));
   }
   return Outcome::done;
 }
@@ -561,12 +671,10 @@ TREMOR_ALWAYS_INLINE Outcome evaluate_response_with(const KernelArguments& a, bo
     const Outcome outcome = eliminate_and_solve_small<V>(a);
     if (outcome != Outcome::pivots_changed) return outcome;
   }
-  if (!same_matrices_with<V>(a.seen, a.now, a.counts)) return Outcome::layout_stale;
+  if (!layout_is_current<V>(a)) return Outcome::layout_stale;
   eliminate_and_solve_searching<V>(a);
   return Outcome::done;
 }
-
-#pragma GCC diagnostic pop
 
 struct KernelSet {
   Outcome (*evaluate)(const KernelArguments&, bool try_previous_order);
@@ -631,11 +739,20 @@ void ResponseWorkspace::refresh_model_layout(const LimbModel& model) {
     put(identity_rows_, static_cast<std::size_t>(i) * zb, i, 1.0);
   }
   muscle_lanes_.assign(8 * 3 * mb, 0.0);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const Muscle& mu = model.muscles[static_cast<std::size_t>(k)];
+    put(muscle_lanes_, 0, k, mu.t1_s);
+    put(muscle_lanes_, mb, k, mu.t2_s);
+    put(muscle_lanes_, 2 * mb, k, mu.peak_force_n);
+  }
   gain_blocks_.assign(8 * 2 * mb, 0.0);
-  rows_.assign(8 * 2 * rows * (zb + std::max(zb, mb)), 0.0);
+  rows_.assign(8 * 2 * rows * (zb + std::max({zb, mb, std::size_t{2}})), 0.0);
   pivot_rows_.assign(rows, 0);
   storage_rows_.assign(rows, 0);
-  lower_.assign(2 * rows * rows, 0.0);
+  lower_stride_ = 8 * zb;
+  lower_.assign(2 * rows * lower_stride_, 0.0);
+  z_source_columns_.clear();
+  z_columns_order_.clear();
   pivot_inverse_.assign(2 * rows, 0.0);
   pivot_order_known_ = false;
   factorised_ = false;
@@ -651,10 +768,25 @@ void ResponseWorkspace::evaluate(const LimbModel& model, double omega, RightHand
   const Eigen::Index n = model.dof_count(), m = model.muscle_count();
   const Eigen::Index columns = rhs == RightHandSide::identity ? n : m;
   const std::size_t zb = blocks_for(n), bb = blocks_for(columns);
-  row_blocks_ = zb + bb;
+  row_blocks_ = zb + std::max<std::size_t>(bb, 2);  // the small kernel's rows hold 16 columns of B
   if (out.rows() != n || out.cols() != columns) out.resize(n, columns);
   const bool apply_gains = rhs == RightHandSide::moment_arms_times_gains;
   if (apply_gains && gains_.size() != m) gains_.resize(m);
+
+  // Up to 8 DOFs the kernel takes Z by columns, its rows in the order it tries (the last pivot
+  // order), laid out again whenever that order has changed.
+  if (n <= 8 && pivot_order_known_ && z_columns_order_ != pivot_rows_) {
+    z_columns_order_ = pivot_rows_;
+    z_source_columns_.assign(8 * 3 * static_cast<std::size_t>(n), 0.0);
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (Eigen::Index s = 0; s < n; ++s) {
+        const Eigen::Index i = pivot_rows_[static_cast<std::size_t>(s)];
+        const std::size_t at = 8 * 3 * static_cast<std::size_t>(j) + static_cast<std::size_t>(s);
+        z_source_columns_[at] = seen_stiffness_(i, j);
+        z_source_columns_[at + 8] = seen_inertia_(i, j);
+        z_source_columns_[at + 16] = seen_damping_(i, j);
+      }
+  }
 
   // The kernel compares the model's matrices with the layout's (its contents, the shapes being
   // equal by now) and reports a stale layout, which is then rebuilt for a second run.
@@ -664,9 +796,11 @@ void ResponseWorkspace::evaluate(const LimbModel& model, double omega, RightHand
     a.columns = static_cast<int>(columns);
     a.z_blocks = static_cast<int>(zb);
     a.rhs_blocks = static_cast<int>(bb);
+    a.row_blocks = static_cast<int>(row_blocks_);
     a.omega = omega;
     a.apply_gains = apply_gains;
     a.z_source = z_source_rows_.data();
+    a.z_columns = z_source_columns_.data();
     a.rhs_source = (rhs == RightHandSide::identity ? identity_rows_ : moment_arm_rows_).data();
     a.muscles = muscle_lanes_.data();
     a.gains = gain_blocks_.data();
@@ -675,9 +809,12 @@ void ResponseWorkspace::evaluate(const LimbModel& model, double omega, RightHand
     a.pivot_rows = pivot_rows_.data();
     a.storage_rows = storage_rows_.data();
     a.lower = lower_.data();
+    a.lower_stride = static_cast<int>(lower_stride_);
+    a.upper_by_columns = &upper_by_columns_;
     a.pivot_inverse = pivot_inverse_.data();
     a.out = out.data();
     a.muscle_list = model.muscles.data();
+    a.muscle_count = static_cast<int>(m);
     for (int i = 0; i < 4; ++i) {
       a.seen[i] = seen[i]->data();
       a.now[i] = now[i]->data();
@@ -716,12 +853,13 @@ void ResponseWorkspace::solve(const Eigen::MatrixXcd& rhs, Eigen::MatrixXcd& out
   const auto step = [](Eigen::Index k) { return static_cast<std::size_t>(k); };
   // U(k, j), L(k, j) and 1 / U(k, k) of step k, from the storage row of step k.
   const auto u = [&](Eigen::Index k, Eigen::Index j) {
-    const std::size_t at = 2 * static_cast<std::size_t>(storage_rows_[step(k)]) * row_doubles + step(j);
+    const std::size_t at = upper_by_columns_ ? 2 * step(j) * row_doubles + step(k)
+                                             : 2 * static_cast<std::size_t>(storage_rows_[step(k)]) * row_doubles + step(j);
     return Complex(rows_[at], rows_[at + row_doubles]);
   };
-  const auto l = [&](Eigen::Index k, Eigen::Index j) {
-    const std::size_t at = 2 * (static_cast<std::size_t>(storage_rows_[step(k)]) * step(n) + step(j));
-    return Complex(lower_[at], lower_[at + 1]);
+  const auto l = [&](Eigen::Index k, Eigen::Index j) {  // step j's multiplier of step k's row
+    const std::size_t at = 2 * step(j) * lower_stride_ + static_cast<std::size_t>(storage_rows_[step(k)]);
+    return Complex(lower_[at], lower_[at + lower_stride_]);
   };
   const auto inverse = [&](Eigen::Index k) { return Complex(pivot_inverse_[2 * step(k)], pivot_inverse_[2 * step(k) + 1]); };
   Eigen::MatrixXcd x(n, rhs.cols());  // rhs and out may be the same matrix

@@ -44,31 +44,16 @@ Eigen::VectorXcd excitation_gains(const LimbModel& model, double omega_rad_s);
 /// Dynamic stiffness Z(w) = K - w^2 I + j w D, n x n (N m/rad).
 Eigen::MatrixXcd dynamic_stiffness(const LimbModel& model, double omega_rad_s);
 
-namespace detail {
-/// Allocator of cache-line-aligned storage, so that no vector load of the response kernel splits
-/// across two cache lines.
-template <class T>
-struct CacheLineAllocator {
-  using value_type = T;
-  static constexpr std::align_val_t alignment{64};
-  CacheLineAllocator() = default;
-  template <class U>
-  CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {}
-  T* allocate(std::size_t count) { return static_cast<T*>(::operator new(count * sizeof(T), alignment)); }
-  void deallocate(T* p, std::size_t count) noexcept { ::operator delete(p, count * sizeof(T), alignment); }
-  template <class U>
-  bool operator==(const CacheLineAllocator<U>&) const noexcept { return true; }
-};
-}  // namespace detail
-
 /// Preallocated storage for repeated evaluation of one model's (or one size's) response.
 /// After full(), force() or impedance(), solve() reuses the factorisation of Z(w) for further
 /// right-hand sides (the derivative dG = -Z^-1 dZ G of the objectives layer needs it).
 ///
-/// Z is factorised by Gaussian elimination with partial pivoting on the rows [Z | B] (B the
-/// right-hand side of the call: M diag(G1), M or I), laid out as separate real and imaginary
-/// blocks of 8 doubles so that each row operation is a few vector multiply-adds; the kernel is
-/// compiled for AVX-512, AVX2 and baseline x86-64 and picked at load time (GCC on x86-64).
+/// Z is factorised by Gaussian elimination with partial pivoting and B (M diag(G1), M or I) goes
+/// through the same row operations and the back substitution; the numbers are laid out in blocks
+/// of 8 doubles so that each row or column operation is a few vector multiply-adds, and the kernel
+/// is compiled for AVX-512, AVX2 and baseline x86-64, the CPU's widest picked at first use (GCC
+/// and Clang; other compilers get a scalar build). Up to 8 DOFs the previous call's pivot order is
+/// tried first (checked, and redone with the search if it no longer holds).
 class ResponseWorkspace {
  public:
   explicit ResponseWorkspace(const LimbModel& model);
@@ -90,22 +75,37 @@ class ResponseWorkspace {
   const Eigen::VectorXcd& last_excitation_gains() const { return gains_; }
 
  private:
-  /// Blocks of 8 doubles (one cache line), the unit of every row operation of the kernel.
-  using Blocks = std::vector<double, detail::CacheLineAllocator<double>>;
+  /// Cache-line-aligned storage, so that no vector load of the kernel splits across two lines.
+  template <class T>
+  struct CacheLineAllocator {
+    using value_type = T;
+    static constexpr std::align_val_t alignment{64};
+    CacheLineAllocator() = default;
+    template <class U>
+    CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {}
+    T* allocate(std::size_t count) { return static_cast<T*>(::operator new(count * sizeof(T), alignment)); }
+    void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, alignment); }
+    template <class U>
+    bool operator==(const CacheLineAllocator<U>&) const noexcept { return true; }
+  };
+  /// Blocks of 8 doubles (one cache line), the unit of every row and column operation of the kernel.
+  using Blocks = std::vector<double, CacheLineAllocator<double>>;
   enum class RightHandSide { moment_arms_times_gains, moment_arms, identity };
 
   void evaluate(const LimbModel& model, double omega_rad_s, RightHandSide rhs, Eigen::MatrixXcd& out);
-  /// Lays the model's matrices out by rows in blocks and remembers them.
+  /// Lays the model's matrices and muscle parameters out in blocks and remembers them.
   void refresh_model_layout(const LimbModel& model);
 
   // The model's matrices as last seen: to notice a change (a workspace may be handed another or a
-  // modified model on any call) and to rebuild Z for lu().
+  // modified model on any call, so every call compares) and to rebuild Z for lu().
   Eigen::MatrixXd seen_stiffness_, seen_inertia_, seen_damping_, seen_moment_arm_;
-  // The same by rows, in blocks padded with zeros.
+  // The same in blocks padded with zeros.
   Blocks z_source_rows_;    ///< row i: K, I, D blocks (ceil(n/8) each)
+  Blocks z_source_columns_; ///< n <= 8: column j: K, I, D blocks, rows in z_columns_order_
+  std::vector<int> z_columns_order_;
   Blocks moment_arm_rows_;  ///< row i: M blocks (ceil(m/8))
   Blocks identity_rows_;    ///< row i: row i of the n x n identity
-  Blocks muscle_lanes_;     ///< t1, t2, C blocks, gathered by every full()
+  Blocks muscle_lanes_;     ///< t1, t2, C blocks (and the muscles' values as last seen)
 
   // The last evaluation; solve() reuses its factorisation.
   double omega_ = 0;
@@ -114,12 +114,16 @@ class ResponseWorkspace {
   std::size_t row_blocks_ = 0;      ///< blocks per row part (real or imaginary): Z then B
   /// The rows of [Z | B]: storage row s has 8 row_blocks_ real doubles from 16 s row_blocks_, then
   /// as many imaginary ones. Afterwards storage row storage_rows_[k] holds row k of U in its
-  /// columns >= k (the entries left of k are not used).
+  /// columns >= k (the entries left of k are not used) or, if upper_by_columns_, storage row j
+  /// holds column j of U with U(k, j) at column k.
   Blocks rows_;
+  bool upper_by_columns_ = false;
   Blocks gain_blocks_;                 ///< real then imaginary blocks of G1's diagonal
   std::vector<int> pivot_rows_;        ///< row of Z chosen as pivot at step k
   std::vector<int> storage_rows_;      ///< storage row of step k
-  std::vector<double> lower_;          ///< multipliers: (real, imaginary) of L at [storage row][step]
+  std::vector<double> lower_;          ///< multipliers of step k: real parts by storage row from
+                                       ///< 2 k lower_stride_, then imaginary parts
+  std::size_t lower_stride_ = 0;
   std::vector<double> pivot_inverse_;  ///< (real, imaginary) of 1 / U(k, k)
   Eigen::VectorXcd gains_;
   mutable Eigen::PartialPivLU<Eigen::MatrixXcd> lu_;
