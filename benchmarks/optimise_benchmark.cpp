@@ -17,12 +17,7 @@ const tremor::InterventionProblem& default_problem() {
 }
 
 tremor::SearchInputs inputs(int threads) {
-  const auto& p = default_problem();
-  tremor::SearchInputs in;
-  in.models = {&p.model};
-  in.objective = p.objective;
-  in.constraints = p.constraints;
-  in.search = *p.search;
+  tremor::SearchInputs in = tremor::search_inputs(default_problem());
   in.search.threads = threads;
   return in;
 }

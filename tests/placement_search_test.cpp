@@ -230,11 +230,7 @@ TEST_CASE("1-DOF: closed-form best added damping, stiffness, inertia and mass, a
 
 TEST_CASE("the shipped default problem: the ranking agrees with an exhaustive grid search", "[search][default]") {
   const InterventionProblem p = load_intervention_problem(test::source_path("problems/default.json"));
-  SearchInputs in;
-  in.models = {&p.model};
-  in.objective = p.objective;
-  in.constraints = p.constraints;
-  in.search = *p.search;
+  SearchInputs in = search_inputs(p);
   const SearchResult result = search_placements(in);
   REQUIRE(result.placements.size() == 7 + 1 + 15 + 105);
   // Grid over every variable of every placement: 33 points for the orthosis amounts, spaced as
@@ -284,11 +280,7 @@ TEST_CASE("the shipped default problem: the ranking agrees with an exhaustive gr
 
 TEST_CASE("NLopt and Ipopt reach the same optimum on a smooth problem", "[search][ipopt][nlopt]") {
   const InterventionProblem p = load_intervention_problem(test::source_path("problems/nlopt_vs_ipopt.json"));
-  SearchInputs in;
-  in.models = {&p.model};
-  in.objective = p.objective;
-  in.constraints = p.constraints;
-  in.search = *p.search;
+  SearchInputs in = search_inputs(p);
   const auto placements = enumerate_placements(in.search);
   REQUIRE(placements.size() == 1);
   in.search.optimiser.library = "nlopt";
@@ -308,11 +300,7 @@ TEST_CASE("NLopt and Ipopt reach the same optimum on a smooth problem", "[search
 
 TEST_CASE("the ranking does not depend on the thread count and is reproducible", "[search]") {
   const InterventionProblem p = load_intervention_problem(test::source_path("problems/default.json"));
-  SearchInputs in;
-  in.models = {&p.model};
-  in.objective = p.objective;
-  in.constraints = p.constraints;
-  in.search = *p.search;
+  SearchInputs in = search_inputs(p);
   in.search.threads = 1;
   const SearchResult one = search_placements(in);
   in.search.threads = 2;

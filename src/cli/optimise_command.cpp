@@ -46,16 +46,7 @@ Command add_optimise(CLI::App& app) {
             if (o->threads > 0) problem.search->threads = o->threads;
             const std::string out = o->out.empty() ? "results/" + problem.name : o->out;
             ResultsFolder folder(out, o->force);
-            SearchInputs in;
-            in.models.push_back(&problem.model);
-            if (!problem.postures.empty()) {
-              in.models.clear();
-              for (const auto& p : problem.postures) in.models.push_back(&p.model);
-            }
-            in.worst_case = problem.posture_combination == PostureCombination::worst;
-            in.objective = problem.objective;
-            in.constraints = problem.constraints;
-            in.search = *problem.search;
+            const SearchInputs in = search_inputs(problem);
             auto last = std::chrono::steady_clock::now();
             const auto progress_cb = [&](std::size_t done, std::size_t total) {
               if (o->quiet) return;

@@ -411,4 +411,16 @@ InterventionProblem load_intervention_problem(const std::string& path) {
   return p;
 }
 
+SearchInputs search_inputs(const InterventionProblem& p) {
+  if (!p.search) throw std::invalid_argument(p.path + ": no candidates to search");
+  SearchInputs in;
+  if (p.postures.empty()) in.models.push_back(&p.model);
+  for (const auto& posture : p.postures) in.models.push_back(&posture.model);
+  in.worst_case = p.posture_combination == PostureCombination::worst;
+  in.objective = p.objective;
+  in.constraints = p.constraints;
+  in.search = *p.search;
+  return in;
+}
+
 }  // namespace tremor

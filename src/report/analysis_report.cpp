@@ -231,20 +231,6 @@ std::string at_a_glance(const Context& c) {
   return s + "\n";
 }
 
-std::string figure_markdown(const ReportFigure& f, int number, bool plots, const std::vector<std::string>& data_names) {
-  std::ostringstream s;
-  const std::string& stem = f.figure.name;
-  if (plots) s << "![Figure " << number << ": " << f.title << "](" << stem << ".svg)\n\n";
-  s << "**Figure " << number << ".** " << f.caption;
-  if (!plots) s << " *(Not drawn: figures were skipped; `gnuplot " << stem << ".gp` draws it.)*";
-  s << "\n\n";
-  std::vector<std::string> links;
-  if (plots) links.push_back("[PNG](" + stem + ".png)");
-  for (const auto& d : data_names) links.push_back("[" + d + "](" + d + ")");
-  links.push_back("[" + stem + ".gp](" + stem + ".gp)");
-  s << "<sub>Files: " << join(links, " · ") << "</sub>\n\n";
-  return s.str();
-}
 
 }  // namespace
 
@@ -307,7 +293,7 @@ void write_analysis_report(const StudyResult& result, const ResultsFolder& folde
     const Section& s = sections[i];
     md << "<a id=\"" << slug(headings[i]) << "\"></a>\n\n## " << headings[i] << "\n\n";
     for (const auto& b : s.blocks) {
-      if (b.figure) md << resolve(figure_markdown(*b.figure, ++number, options.plots, b.figure->figure.data_files));
+      if (b.figure) md << resolve(figure_markdown(*b.figure, ++number, options.plots));
       else md << resolve(b.markdown) << "\n\n";
     }
   }

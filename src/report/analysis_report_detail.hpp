@@ -20,12 +20,6 @@ struct DataFile {
   std::string description;  ///< columns and units, one sentence
 };
 
-struct ReportFigure {
-  Figure figure;        ///< figure.name is the file stem (fig_<name>)
-  std::string title;    ///< short, for the image's alt text
-  std::string caption;  ///< what to read from it (without "Figure N.")
-};
-
 /// One Markdown chunk, or a figure placed there.
 struct Block {
   std::string markdown;

@@ -131,29 +131,13 @@ ordered_json problem_json(const std::string& name, const std::string& descriptio
 
 // ---- figures -----------------------------------------------------------------------------------
 
-struct ReportFigure {
-  Figure figure;
-  std::string title, caption;
-};
+using report_detail::ReportFigure;
+using report_detail::figure_markdown;
 
 struct DataFile {
   std::string name, content, description;
 };
 
-std::string figure_markdown(const ReportFigure& f, int number, bool plots) {
-  std::ostringstream s;
-  const std::string& stem = f.figure.name;
-  if (plots) s << "![Figure " << number << ": " << f.title << "](" << stem << ".svg)\n\n";
-  s << "**Figure " << number << ".** " << f.caption;
-  if (!plots) s << " *(Not drawn: figures were skipped; `gnuplot " << stem << ".gp` draws it.)*";
-  s << "\n\n";
-  std::vector<std::string> links;
-  if (plots) links.push_back("[PNG](" + stem + ".png)");
-  for (const auto& d : f.figure.data_files) links.push_back("[" + d + "](" + d + ")");
-  links.push_back("[" + stem + ".gp](" + stem + ".gp)");
-  s << "<sub>Files: " << join(links, " · ") << "</sub>\n\n";
-  return s.str();
-}
 
 /// A CSV matrix for a heatmap: first row the column names (after a corner cell), first column
 /// the row names.

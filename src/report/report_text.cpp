@@ -110,4 +110,19 @@ std::string count_of(std::size_t count, const std::string& singular, const std::
   return std::to_string(count) + " " + (count == 1 ? singular : plural);
 }
 
+std::string figure_markdown(const ReportFigure& f, int number, bool plots) {
+  std::ostringstream s;
+  const std::string& stem = f.figure.name;
+  if (plots) s << "![Figure " << number << ": " << f.title << "](" << stem << ".svg)\n\n";
+  s << "**Figure " << number << ".** " << f.caption;
+  if (!plots) s << " *(Not drawn: figures were skipped; `gnuplot " << stem << ".gp` draws it.)*";
+  s << "\n\n";
+  std::vector<std::string> links;
+  if (plots) links.push_back("[PNG](" + stem + ".png)");
+  for (const auto& d : f.figure.data_files) links.push_back("[" + d + "](" + d + ")");
+  links.push_back("[" + stem + ".gp](" + stem + ".gp)");
+  s << "<sub>Files: " << join(links, " · ") << "</sub>\n\n";
+  return s.str();
+}
+
 }  // namespace tremor::report_detail

@@ -1,6 +1,8 @@
 // Private helper of the report layer: numbers and tables as text for the Markdown reports.
 #pragma once
 
+#include "tremor/report/plot.hpp"
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -22,5 +24,16 @@ std::string md_table(const std::vector<std::string>& header, const std::vector<s
 std::string csv_label(const std::string& label);
 /// Plural helper: "1 curve", "3 curves".
 std::string count_of(std::size_t count, const std::string& singular, const std::string& plural);
+
+/// A figure as a report places it: the gnuplot figure, its alt text and its caption.
+struct ReportFigure {
+  Figure figure;        ///< figure.name is the file stem (fig_<name>)
+  std::string title;    ///< short, for the image's alt text
+  std::string caption;  ///< what to read from it (without "Figure N.")
+};
+
+/// The Markdown of a numbered figure: the SVG (when drawn), the caption, and links to the PNG,
+/// the figure's data files and its gnuplot script.
+std::string figure_markdown(const ReportFigure& figure, int number, bool plots);
 
 }  // namespace tremor::report_detail

@@ -8,6 +8,7 @@
 #include "tremor/interventions/sweep.hpp"
 #include "tremor/io/input_error.hpp"
 #include "tremor/objectives/tremor_objective.hpp"
+#include "tremor/optimise/placement_search.hpp"
 #include "tremor/optimise/search_spec.hpp"
 
 #include <optional>
@@ -37,5 +38,10 @@ struct InterventionProblem {
 /// expected, found) for anything malformed, including an intervention that cannot be applied
 /// (unknown DOF or muscle, reversed bounds, negative mass, a hand mass without a Jacobian).
 InterventionProblem load_intervention_problem(const std::string& path);
+
+/// What the placement search needs from a problem with candidates: its models (the postures, or
+/// the model alone), objective, constraints and search settings. The models are pointers into
+/// `problem`, which must outlive the result. Throws std::invalid_argument without candidates.
+SearchInputs search_inputs(const InterventionProblem& problem);
 
 }  // namespace tremor
