@@ -5,7 +5,9 @@ lab parameter sets) into the project's limb-model files under problems/models/.
 Usage: scripts/convert_reference_models.py PATH/TO/limb-parameters.json [OUT_DIR]
 
 Run once when the reference data change; the converted files are committed, each with its
-provenance, so the tool itself never needs the reference file.
+provenance, so the tool itself never needs the reference file. corie2019_default.json then needs
+its derived hand Jacobian again: run the `tremor derive-jacobian` command quoted in that file's
+hand_jacobian_provenance.
 """
 import json
 import sys

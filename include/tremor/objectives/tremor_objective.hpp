@@ -31,8 +31,9 @@ std::string to_string(PhaseAssumption p);
 ///  weighted    a tremor spectrum: weights per grid frequency
 ///  max         the largest J(w) over a grid (not smooth: its gradient is that of the argmax)
 ///  smooth_max  the weighted power mean (sum_f q_f J_f^p)^(1/p), p >= 1: smooth, between the mean
-///              (p = 1) and the max (p -> infinity); the default p = 8 lies within 30% of the
-///              max for a 33-point grid in the worst case and is differentiable everywhere.
+///              (p = 1) and the max (p -> infinity); with uniform weights it lies between
+///              N^(-1/p) times the max and the max (for p = 8 and N = 33: 0.65 of it at worst, when
+///              one frequency dominates) and is differentiable everywhere.
 enum class FrequencyAggregation { single, mean, weighted, max, smooth_max };
 FrequencyAggregation parse_frequency_aggregation(const std::string& name);
 std::string to_string(FrequencyAggregation a);
