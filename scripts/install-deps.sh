@@ -12,7 +12,7 @@ packages=(
   catch2
   libcli11-dev
   libbenchmark-dev
-  gnuplot-nox
+  gnuplot-nox fonts-dejavu-core
 )
 
 missing=()
