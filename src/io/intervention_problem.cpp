@@ -67,10 +67,6 @@ DesignVariable read_variable(const Node& node, const std::string& name, const st
   return v;
 }
 
-struct KindVariables {
-  std::vector<std::pair<std::string, std::string>> keys;  // json key -> variable name
-};
-
 std::vector<DesignVariable> read_kind_variables(const Node& node, InterventionKind kind, bool need_value) {
   std::vector<DesignVariable> out;
   switch (kind) {
@@ -297,7 +293,6 @@ InterventionProblem load_intervention_problem(const std::string& path) {
   }
   p.objective = root.find("objective") ? read_objective(root.at("objective"), p.model) : resolve(TremorObjectiveSpec{}, p.model);
   if (auto c = root.find("constraints")) p.constraints = read_constraints(*c);
-  const bool robust = !p.postures.empty();
   auto models_to_check = [&]() {
     std::vector<std::pair<const LimbModel*, std::string>> out{{&p.model, p.model_path}};
     for (const auto& nm : p.postures) out.push_back({&nm.model, nm.label});
@@ -407,7 +402,6 @@ InterventionProblem load_intervention_problem(const std::string& path) {
     if (auto h = sw->find("hand_mass")) p.sweep.include_hand_mass = h->boolean();
   }
   p.report_frequencies_hz = root.find("report_band_hz") ? read_band(root.at("report_band_hz")) : frequency_grid(4.0, 12.0, 0.25);
-  (void)robust;
   return p;
 }
 

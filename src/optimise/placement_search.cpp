@@ -142,7 +142,6 @@ void PostureSetEvaluator::constraints(const Eigen::VectorXd& x, Eigen::VectorXd&
 
 std::vector<std::string> PostureSetEvaluator::constraint_names() const {
   std::vector<std::string> out;
-  const Eigen::VectorXd x = Eigen::VectorXd::Zero(lower_.size());
   for (const auto& ev : evaluators_) {
     const ConstraintValues c = ev.constraints(lower_);
     for (const auto& n : c.names) out.push_back(evaluators_.size() > 1 ? ev.map().base().name + ": " + n : n);
