@@ -80,6 +80,22 @@ int grid_columns(std::size_t panels, double aspect) {
   return std::clamp(c, 1, static_cast<int>(panels));
 }
 
+Multiplot input_grid(const Context& c, double left, double x_spacing, int& height_px) {
+  const int cols = grid_columns(c.p);
+  const int rows = static_cast<int>((c.p + static_cast<std::size_t>(cols) - 1) / static_cast<std::size_t>(cols));
+  Multiplot m;
+  m.rows = rows;
+  m.columns = cols;
+  height_px = 225 * rows + 105;
+  m.left = left;
+  m.right = 0.985;
+  m.bottom = 50.0 / height_px;
+  m.top = 1.0 - 58.0 / height_px;
+  m.x_spacing = x_spacing;
+  m.y_spacing = 55.0 / height_px;
+  return m;
+}
+
 }  // namespace report_detail
 
 namespace {

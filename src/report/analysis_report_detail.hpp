@@ -66,6 +66,10 @@ Context make_context(const StudyResult& r);
 /// Columns for a grid of `panels` panels about 1.6 times wider than tall overall.
 int grid_columns(std::size_t panels, double aspect = 1.6);
 
+/// The grid of one panel per input (impulse responses, magnitude ratios): rows of 225 px plus
+/// 105 px for the title and legend; `height_px` receives the figure's height.
+Multiplot input_grid(const Context& c, double left, double x_spacing, int& height_px);
+
 // ---- the sections, each empty when its analysis was not run --------------------------------
 
 std::optional<Section> time_domain_section(const Context& c);

@@ -118,18 +118,9 @@ std::optional<Section> magnitude_section(const Context& c) {
   s.text(text);
 
   // Figure: one panel per input, log magnitude against frequency.
-  const int cols = grid_columns(c.p);
-  const int rows_n = static_cast<int>((c.p + static_cast<std::size_t>(cols) - 1) / static_cast<std::size_t>(cols));
-  Multiplot m;
-  m.rows = rows_n;
-  m.columns = cols;
-  const int height = 225 * rows_n + 105;
-  m.left = 0.07;
-  m.right = 0.985;
-  m.bottom = 50.0 / height;
-  m.top = 1.0 - 58.0 / height;
-  m.x_spacing = 0.045;
-  m.y_spacing = 55.0 / height;
+  int height = 0;
+  Multiplot m = input_grid(c, 0.07, 0.045, height);
+  const int cols = m.columns;
   const double fref = o.reference_frequency_hz;
   const bool ref_in_band = fref >= mr.frequencies_hz.front() && fref <= mr.frequencies_hz.back();
   for (std::size_t k = 0; k < c.p; ++k) {

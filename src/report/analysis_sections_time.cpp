@@ -358,18 +358,9 @@ std::optional<Section> impulse_section(const Context& c) {
   s.text(text);
 
   // Figure: one panel per input.
-  const int cols = grid_columns(c.p);
-  const int rows_n = static_cast<int>((c.p + static_cast<std::size_t>(cols) - 1) / static_cast<std::size_t>(cols));
-  Multiplot m;
-  m.rows = rows_n;
-  m.columns = cols;
-  const int height = 225 * rows_n + 105;
-  m.left = 0.065;
-  m.right = 0.985;
-  m.bottom = 50.0 / height;
-  m.top = 1.0 - 58.0 / height;
-  m.x_spacing = 0.05;
-  m.y_spacing = 55.0 / height;
+  int height = 0;
+  Multiplot m = input_grid(c, 0.065, 0.05, height);
+  const int cols = m.columns;
   const double tic = window <= 1 ? 0.2 : window <= 2.5 ? 0.5 : window <= 6 ? 1.0 : 2.0;
   const std::string unit = c.torque ? "rad/(N m s)" : "rad/(a.u. s)";
   for (std::size_t k = 0; k < c.p; ++k) {
