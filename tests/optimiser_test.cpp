@@ -142,3 +142,24 @@ TEST_CASE("optimiser outcomes are statuses with messages, never exceptions", "[o
   CHECK(r.evaluations <= 11);
   CHECK((r.x.array() >= rosenbrock().lower.array()).all());
 }
+
+TEST_CASE("NLopt's stochastic algorithms give the same answer for the same seed", "[optimise][nlopt]") {
+  // GN_ISRES is not offered in problem files, but the adapter takes any NLopt name.
+  for (const char* algorithm : {"GN_CRS2_LM", "GN_ISRES"}) {
+    OptimiserSpec spec;
+    spec.algorithm = algorithm;
+    spec.max_evaluations = 3000;
+    spec.seed = 7;
+    const OptimiserResult first = minimise(rosenbrock(), spec);
+    INFO(algorithm << ": " << first.message);
+    CHECK(usable(first.status));
+    // Repeated runs continue the generator's stream unless the adapter reseeds it.
+    for (int repeat = 0; repeat < 3; ++repeat) {
+      const OptimiserResult again = minimise(rosenbrock(), spec);
+      CHECK(again.x == first.x);
+      CHECK(again.objective == first.objective);
+    }
+    spec.seed = 8;
+    CHECK(minimise(rosenbrock(), spec).x != first.x);
+  }
+}

@@ -193,6 +193,8 @@ OptimiserResult minimise_nlopt(const OptimisationProblem& p, const OptimiserSpec
   std::vector<double> x(p.start.data(), p.start.data() + n);
   for (unsigned i = 0; i < n; ++i) x[i] = std::min(std::max(x[i], p.lower(i)), p.upper(i));
   double f = 0;
+  // NLopt's generator is per thread; without a seed it is seeded from the clock on first use.
+  nlopt_srand(static_cast<unsigned long>(spec.seed));
   const nlopt_result code = nlopt_optimize(opt.get(), x.data(), &f);
   r.status = status_of(code);
   r.message = message_of(code);

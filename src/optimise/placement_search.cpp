@@ -200,7 +200,9 @@ PlacementResult optimise_placement(const SearchInputs& in, const Placement& plac
     Eigen::VectorXd start = lower;
     if (s > 0)
       for (Eigen::Index j = 0; j < n; ++j) start(j) = lower(j) + unit(rng) * (upper(j) - lower(j));
-    const OptimiserResult o = minimise(ev.problem(start), in.search.optimiser);
+    OptimiserSpec optimiser = in.search.optimiser;
+    optimiser.seed = in.search.seed * 1000003ULL + index * 1009ULL + static_cast<std::uint64_t>(s);
+    const OptimiserResult o = minimise(ev.problem(start), optimiser);
     r.evaluations += o.evaluations;
     ++r.starts;
     const bool feasible = ev.constraint_count() == 0 || o.max_constraint <= 1e-6;

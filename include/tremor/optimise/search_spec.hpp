@@ -28,6 +28,9 @@ struct OptimiserSpec {
   double relative_tolerance = 1e-8;     ///< on the objective
   double constraint_tolerance = 1e-9;
   int max_evaluations = 2000;
+  /// Seeds NLopt's random number generator before each run, so the stochastic algorithms
+  /// (GN_CRS2_LM, GN_ISRES, ...) give the same answer every time and on every thread.
+  std::uint64_t seed = 1;
   bool verbose = false;                 ///< show the library's own output (Ipopt banner and log)
 };
 
