@@ -38,7 +38,8 @@ target_include_directories(tremor_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(tremor_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json NLopt::nlopt PkgConfig::IPOPT)
-target_include_directories(tremor_core PRIVATE ${PROJECT_SOURCE_DIR}/src/io ${PROJECT_SOURCE_DIR}/src/report)
+target_include_directories(tremor_core PRIVATE ${PROJECT_SOURCE_DIR}/src/io ${PROJECT_SOURCE_DIR}/src/report
+  ${PROJECT_SOURCE_DIR}/src/response)
 # -Wno-restrict: GCC 12 warns falsely on std::string concatenation (GCC bug 105329).
 target_compile_options(tremor_core PRIVATE -Wall -Wextra -Wpedantic -Wno-restrict)
 if(TREMOR_NATIVE)

@@ -9,6 +9,7 @@
 //   --export=DIR         write DIR/frequencies_hz.f64 and DIR/response_full.f64 for the peers
 #include "tremor/io/model_io.hpp"
 #include "tremor/response/frequency_response.hpp"
+#include "tremor/response/response_batch.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -60,6 +61,31 @@ FlopCount response_flop_count(double n, double m) {
   // Per column: n(n-1)/2 multiply-adds below the unit diagonal, n(n-1)/2 above, n multiplies by
   // the pivots' reciprocals.
   c.substitution = m * (8 * n * (n - 1) / 2 + 8 * n * (n - 1) / 2 + 6 * n);
+  return c;
+}
+
+// Flop count of one frequency point as ResponseBatch computes it for a model with exactly
+// symmetric K, I, D (the default model): the symmetric sweep leaves -Z^-1, then G = Z^-1 M diag(G1)
+// skipping the zeros of M. Same conventions as above; a complex times a real multiply-add is 4.
+struct BatchedFlopCount {
+  double dynamic_stiffness = 0;  // upper triangle of Z
+  double excitation_gains = 0;
+  double inverse = 0;            // symmetric sweep
+  double product = 0;            // Z^-1 times the nonzero entries of M
+  double gains_applied = 0;      // times diag(G1)
+  double total() const { return dynamic_stiffness + excitation_gains + inverse + product + gains_applied; }
+};
+
+BatchedFlopCount batched_flop_count(const LimbModel& model) {
+  const double n = static_cast<double>(model.dof_count()), m = static_cast<double>(model.muscle_count());
+  BatchedFlopCount c;
+  c.dynamic_stiffness = 1 + 3 * n * (n + 1) / 2;
+  c.excitation_gains = m * (5 + 3 + 1 + 2);
+  // Per step: the pivot's reciprocal, n-1 entries of its column divided by it, and the update of
+  // the other n-1 rows' upper triangle, n(n-1)/2 complex multiply-adds.
+  c.inverse = n * (6 + 6 * (n - 1) + 8 * n * (n - 1) / 2);
+  c.product = 4 * n * static_cast<double>((model.moment_arm_m.array() != 0.0).count());
+  c.gains_applied = 6 * n * m;
   return c;
 }
 
@@ -152,6 +178,22 @@ void run_sweep(benchmark::State& state, const LimbModel& model, const std::vecto
   state.counters["flops_per_second"] = benchmark::Counter(points * flops, benchmark::Counter::kIsRate);
 }
 
+// The same grid through ResponseBatch: one call for the whole grid, W frequencies per vector.
+void run_batched_sweep(benchmark::State& state, const LimbModel& model, const std::vector<double>& omegas, double flops) {
+  tremor::ResponseBatch batch(model);
+  std::vector<Eigen::MatrixXcd> g(omegas.size(), Eigen::MatrixXcd(model.dof_count(), model.muscle_count()));
+  for (auto _ : state) {
+    batch.full(omegas.data(), omegas.size(), g.data());
+    benchmark::DoNotOptimize(g.data());
+    benchmark::ClobberMemory();
+  }
+  const double points = static_cast<double>(omegas.size()) * static_cast<double>(state.iterations());
+  state.counters["seconds_per_point"] =
+      benchmark::Counter(points, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["flops_per_second"] = benchmark::Counter(points * flops, benchmark::Counter::kIsRate);
+  state.counters["pivoted_points"] = static_cast<double>(batch.pivoted_points());
+}
+
 // Largest entry-wise |a - b| / max(|b|, 1e-12 max|b|) over every frequency: the floor keeps an
 // entry that is zero in exact arithmetic from dominating.
 double max_relative_difference(const std::vector<Eigen::MatrixXcd>& a, const std::vector<Eigen::MatrixXcd>& b) {
@@ -211,7 +253,11 @@ int main(int argc, char** argv) {
 
   // The optimised kernel must agree with the plain Eigen solve before its time means anything.
   const std::vector<Eigen::MatrixXcd> kernel = evaluate_grid<ResponseWorkspace>(model, omegas);
-  const double difference = max_relative_difference(kernel, evaluate_grid<EigenLuResponse>(model, omegas));
+  const std::vector<Eigen::MatrixXcd> eigen_lu = evaluate_grid<EigenLuResponse>(model, omegas);
+  const double difference = max_relative_difference(kernel, eigen_lu);
+  std::vector<Eigen::MatrixXcd> batched;
+  tremor::ResponseBatch(model).full(omegas, batched);
+  const double batched_difference = max_relative_difference(batched, eigen_lu);
   if (!options.export_dir.empty()) export_for_peers(options.export_dir, omegas, kernel);
 
   auto context = [](const std::string& key, double value) {
@@ -232,7 +278,18 @@ int main(int argc, char** argv) {
   context("flops_factorisation", flops.factorisation);
   context("flops_substitution", flops.substitution);
   context("max_relative_difference_kernel_vs_eigen_lu", difference);
+  context("max_relative_difference_batched_vs_eigen_lu", batched_difference);
+  const BatchedFlopCount batched_flops = batched_flop_count(model);
+  context("batched_flops_per_point", batched_flops.total());
+  context("batched_flops_dynamic_stiffness", batched_flops.dynamic_stiffness);
+  context("batched_flops_excitation_gains", batched_flops.excitation_gains);
+  context("batched_flops_inverse", batched_flops.inverse);
+  context("batched_flops_product", batched_flops.product);
+  context("batched_flops_gains_applied", batched_flops.gains_applied);
+  context("model_exactly_symmetric", tremor::ResponseBatch(model).uses_symmetric_sweep());
+  context("batch_lanes", tremor::ResponseBatch::lanes());
 
+  benchmark::RegisterBenchmark("response/full_batched", run_batched_sweep, model, omegas, batched_flops.total());
   benchmark::RegisterBenchmark("response/full", run_sweep<ResponseWorkspace>, model, omegas, flops.total());
   benchmark::RegisterBenchmark("response/full_eigen_partial_piv_lu", run_sweep<EigenLuResponse>, model, omegas,
                                flops.total());
@@ -241,8 +298,9 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  if (difference > 1e-10) {
-    std::cerr << "tremor_benchmarks: kernel and Eigen LU differ by " << difference << " (relative)\n";
+  if (difference > 1e-10 || batched_difference > 1e-10) {
+    std::cerr << "tremor_benchmarks: the kernels and Eigen LU differ by " << difference << " (one frequency) and "
+              << batched_difference << " (batched), relative\n";
     return 1;
   }
   return 0;

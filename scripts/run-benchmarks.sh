@@ -86,12 +86,16 @@ def peer(runs):
             sorted(r["seconds_per_point_median"] for r in runs)[len(runs) // 2],
             max(r["max_relative_difference_vs_cpp"] for r in runs))
 
-core = cpp_stat("response/full", "seconds_per_point")
+batched = cpp_stat("response/full_batched", "seconds_per_point")
+single = cpp_stat("response/full", "seconds_per_point")
 eigen = cpp_stat("response/full_eigen_partial_piv_lu", "seconds_per_point")
+core = batched  # the ratios: the peers also compute the whole grid at once
 rows = [
-    ("C++ core, ResponseWorkspace::full", core[0], core[len(core) // 2], None),
-    ("C++ same, Eigen PartialPivLU (old)", eigen[0], eigen[len(eigen) // 2],
+    ("C++ core, ResponseBatch::full (batched)", batched[0], batched[len(batched) // 2],
+     float(context["max_relative_difference_batched_vs_eigen_lu"])),
+    ("C++ ResponseWorkspace::full (one point)", single[0], single[len(single) // 2],
      float(context["max_relative_difference_kernel_vs_eigen_lu"])),
+    ("C++ same, Eigen PartialPivLU (old)", eigen[0], eigen[len(eigen) // 2], None),
     ("NumPy %s batched solve" % numpy_runs[0]["numpy_version"],) + peer(numpy_runs),
     ("Octave %s control %s freqresp" % (octave_runs[0]["octave_version"], octave_runs[0]["control_version"]),)
     + peer(octave_runs),
@@ -102,8 +106,6 @@ for isa in ("fma_avx512", "fma_avx2", "mul_add_sse2"):
     if rates:
         peaks[isa] = rates[-1]
 best_isa = max(peaks, key=peaks.get)
-flops = float(context["flops_per_point"])
-floor = flops / peaks[best_isa]
 
 print()
 print("Response benchmark: G(jw) of %s (%s DOF x %s muscles), %s frequencies %s-%s Hz, one core"
@@ -114,28 +116,41 @@ print("machine: %s (%s CPUs); load average before / after: %s" % (
     cpu, context.get("num_cpus", "?"),
     " / ".join(l.split("load average:")[-1].strip() for l in open(os.path.join(out, "load.txt")))))
 print()
-print("%-40s %12s %12s %12s %14s" % ("", "ns/point", "ns/point", "ratio to", "max rel diff"))
-print("%-40s %12s %12s %12s %14s" % ("", "(fastest)", "(median)", "C++ core", "from C++ core"))
+print("%-42s %12s %12s %12s %14s" % ("", "ns/point", "ns/point", "ratio to", "max rel diff"))
+print("%-42s %12s %12s %12s %14s" % ("", "(fastest)", "(median)", "C++ core", "vs reference"))
 for name, fastest, median, diff in rows:
-    print("%-40s %12.1f %12.1f %11.1fx %14s" % (
+    print("%-42s %12.1f %12.1f %11.1fx %14s" % (
         name, fastest * 1e9, median * 1e9, fastest / core[0], "-" if diff is None else "%.1e" % diff))
-print("(fastest: best repetition over both rounds, the ratios use it; median: a typical repetition)")
+print("(fastest: best repetition over both rounds, the ratios use it; median: a typical repetition;")
+print(" reference: Eigen's PartialPivLU for the C++ kernels, the C++ core for the peers)")
 print()
 print("BLAS/LAPACK used by NumPy: %s" % ", ".join(numpy_runs[0]["linear_algebra_libraries"]) )
 print("BLAS/LAPACK used by Octave: %s; %s" % (octave_runs[0]["blas"], octave_runs[0]["lapack"]))
 print()
-print("flops per point: %.0f real flops (a complex multiply-add counted as 8): Z %s, G1 %s, "
-      "M diag(G1) %s, LU %s, forward+back substitution %s"
-      % (flops, context["flops_dynamic_stiffness"], context["flops_excitation_gains"],
-         context["flops_right_hand_side"], context["flops_factorisation"], context["flops_substitution"]))
 print("one core's peak (multiply-add chains): " + ", ".join(
     "%s %.1f GFLOP/s" % (k, v / 1e9) for k, v in sorted(peaks.items(), key=lambda kv: -kv[1])))
-print("floor: %.0f flops / %.1f GFLOP/s = %.1f ns per point; the core takes %.1f ns: %.0f%% of peak "
-      "(%.1f GFLOP/s), %.1fx the floor"
-      % (flops, peaks[best_isa] / 1e9, floor * 1e9, core[0] * 1e9, 100 * floor / core[0],
-         flops / core[0] / 1e9, core[0] / floor))
-numpy_ratio = rows[2][1] / core[0]
-octave_ratio = rows[3][1] / core[0]
+
+def floor_line(label, flops, seconds):
+    floor = flops / peaks[best_isa]
+    print("%s: %.0f flops / %.1f GFLOP/s = %.1f ns per point floor; takes %.1f ns: %.0f%% of peak "
+          "(%.1f GFLOP/s), %.1fx the floor"
+          % (label, flops, peaks[best_isa] / 1e9, floor * 1e9, seconds * 1e9, 100 * floor / seconds,
+             flops / seconds / 1e9, seconds / floor))
+
+print("flops per point, LU with partial pivoting (a complex multiply-add counted as 8): Z %s, G1 %s, "
+      "M diag(G1) %s, LU %s, forward+back substitution %s"
+      % (context["flops_dynamic_stiffness"], context["flops_excitation_gains"],
+         context["flops_right_hand_side"], context["flops_factorisation"], context["flops_substitution"]))
+floor_line("  ResponseWorkspace::full", float(context["flops_per_point"]), single[0])
+print("flops per point, batched (symmetric sweep, zeros of M skipped%s): Z %s, G1 %s, inverse %s, "
+      "Z^-1 M %s, times G1 %s"
+      % ("" if context["model_exactly_symmetric"] == "1" else "; NOTE: this model is not exactly symmetric, "
+         "so Gauss-Jordan ran and the count is low",
+         context["batched_flops_dynamic_stiffness"], context["batched_flops_excitation_gains"],
+         context["batched_flops_inverse"], context["batched_flops_product"], context["batched_flops_gains_applied"]))
+floor_line("  ResponseBatch::full", float(context["batched_flops_per_point"]), batched[0])
+numpy_ratio = rows[3][1] / core[0]
+octave_ratio = rows[4][1] / core[0]
 print("targets: >= 20x NumPy: %.1fx (%s); >= 100x Octave: %.1fx (%s)" % (
     numpy_ratio, "met" if numpy_ratio >= 20 else "NOT met",
     octave_ratio, "met" if octave_ratio >= 100 else "NOT met"))

@@ -1,5 +1,9 @@
 #include "tremor/response/frequency_response.hpp"
 
+#include "tremor/response/response_batch.hpp"
+
+#include "simd.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -72,56 +76,7 @@ Eigen::MatrixXcd dynamic_stiffness(const LimbModel& model, double omega) {
 
 namespace {
 
-// The kernel is written once over a vector type V of W doubles and compiled for AVX-512 (W = 8),
-// AVX2 (4) and baseline x86-64 (SSE2, 2); the CPU's widest is picked at first use. GCC and Clang
-// vector extensions give arithmetic on V without intrinsics. Elsewhere V is plain double.
-template <class V>
-struct VectorWidth;
-template <>
-struct VectorWidth<double> {
-  static constexpr int value = 1;
-};
-#if defined(__GNUC__)
-typedef double Vector2 __attribute__((vector_size(16)));
-typedef double Vector4 __attribute__((vector_size(32)));
-typedef double Vector8 __attribute__((vector_size(64)));
-template <>
-struct VectorWidth<Vector2> {
-  static constexpr int value = 2;
-};
-template <>
-struct VectorWidth<Vector4> {
-  static constexpr int value = 4;
-};
-template <>
-struct VectorWidth<Vector8> {
-  static constexpr int value = 8;
-};
-#define TREMOR_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define TREMOR_ALWAYS_INLINE inline
-#endif
-
-// Everything below is always inlined into a function compiled for V's instruction set, so the
-// calling convention of vector arguments (what -Wpsabi warns about) never matters. (Not popped:
-// GCC reports these at the end of the file.)
-#pragma GCC diagnostic ignored "-Wpsabi"
-
-// memcpy keeps the aliasing rules (the storage is double) and compiles to one vector move.
-template <class V>
-TREMOR_ALWAYS_INLINE V load(const double* p) {
-  V v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-template <class V>
-TREMOR_ALWAYS_INLINE void store(double* p, const V& v) {
-  std::memcpy(p, &v, sizeof v);
-}
-template <class V>
-TREMOR_ALWAYS_INLINE V splat(double s) {
-  return V{} + s;
-}
+using namespace simd;
 
 // 1 / (re + j im). The plain formula (re - j im) / (re^2 + im^2) is 6 flops; std::complex's scaled
 // division takes over when the squared magnitude would overflow, underflow or vanish.
@@ -171,36 +126,7 @@ struct KernelArguments {
 
 enum class Outcome { done, layout_stale, pivots_changed };
 
-// Lane `lane` of a vector (the vector itself when V is double).
-template <class V>
-TREMOR_ALWAYS_INLINE double lane_of(const V& v, int lane) {
-  if constexpr (VectorWidth<V>::value == 1) {
-    (void)lane;
-    return v;
-  } else {
-    return v[lane];
-  }
-}
 
-#if defined(__GNUC__)
-// out[c][r] = in[r][c] for 8 x 8 doubles: pairs, then pairs of pairs, then halves are exchanged.
-TREMOR_ALWAYS_INLINE void transpose_8x8(const Vector8 (&in)[8][1], Vector8 (&out)[8]) {
-  Vector8 t[8], u[8];
-  for (int i = 0; i < 8; i += 2) {
-    t[i] = __builtin_shufflevector(in[i][0], in[i + 1][0], 0, 8, 2, 10, 4, 12, 6, 14);
-    t[i + 1] = __builtin_shufflevector(in[i][0], in[i + 1][0], 1, 9, 3, 11, 5, 13, 7, 15);
-  }
-  for (int i = 0; i < 8; i += 4)
-    for (int j = 0; j < 2; ++j) {
-      u[i + j] = __builtin_shufflevector(t[i + j], t[i + j + 2], 0, 1, 8, 9, 4, 5, 12, 13);
-      u[i + j + 2] = __builtin_shufflevector(t[i + j], t[i + j + 2], 2, 3, 10, 11, 6, 7, 14, 15);
-    }
-  for (int j = 0; j < 4; ++j) {
-    out[j] = __builtin_shufflevector(u[j], u[j + 4], 0, 1, 2, 3, 8, 9, 10, 11);
-    out[j + 4] = __builtin_shufflevector(u[j], u[j + 4], 4, 5, 6, 7, 12, 13, 14, 15);
-  }
-}
-#endif
 
 // G1 = C / ((1 + j w t1)(1 + j w t2)), with (1 + j x)(1 + j y) = (1 - x y) + j (x + y), into the
 // blocks a.gains (real `count` doubles, then imaginary) and as the first a.columns complex numbers
@@ -412,13 +338,6 @@ TREMOR_ALWAYS_INLINE void eliminate_and_solve_searching(const KernelArguments& a
 // multiplier exceeds 1 in modulus, i.e. some candidate was larger than its step's pivot. That
 // check is off the chain of dependent steps (pivot -> reciprocal -> multipliers -> next pivot)
 // that bounds the time at this size.
-#if defined(__clang__)
-#define TREMOR_UNROLL _Pragma("unroll")
-#elif defined(__GNUC__)
-#define TREMOR_UNROLL _Pragma("GCC unroll 16")
-#else
-#define TREMOR_UNROLL
-#endif
 
 // Column-major output of 8 rows x 8 columns of the solution, (re, im) interleaved: out_column[c]
 // is where entry (0, c) goes; rows below n and columns from `columns` on are not written.
@@ -434,8 +353,8 @@ TREMOR_ALWAYS_INLINE void write_columns(const V (&re)[8][8 / VectorWidth<V>::val
     // 16 doubles per column, of which the first 2 n are its entries. Those 16 are stored whole
     // where the overhang lands on columns written afterwards; the last columns entry by entry.
     Vector8 cr[8], ci[8];
-    transpose_8x8(re, cr);
-    transpose_8x8(im, ci);
+    transpose(&re[0][0], cr);
+    transpose(&im[0][0], ci);
     const int whole_until = (column_stride * columns - 16) / column_stride;  // columns < this: whole
     TREMOR_UNROLL for (int c = 0; c < 8; ++c) {
       const int col = first_column + c;
@@ -681,18 +600,16 @@ struct KernelSet {
 };
 
 #if defined(__GNUC__) && defined(__x86_64__)
-#define TREMOR_AVX512 gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")
-#define TREMOR_AVX2 gnu::target("avx2,fma")
 [[TREMOR_AVX512]] Outcome evaluate_avx512(const KernelArguments& a, bool t) { return evaluate_response_with<Vector8>(a, t); }
 [[TREMOR_AVX2]] Outcome evaluate_avx2(const KernelArguments& a, bool t) { return evaluate_response_with<Vector4>(a, t); }
 Outcome evaluate_sse2(const KernelArguments& a, bool t) { return evaluate_response_with<Vector2>(a, t); }
 
 KernelSet pick_kernels() {
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
-    return {evaluate_avx512};
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return {evaluate_avx2};
-  return {evaluate_sse2};
+  switch (widest_instruction_set()) {
+    case InstructionSet::avx512: return {evaluate_avx512};
+    case InstructionSet::avx2: return {evaluate_avx2};
+    default: return {evaluate_sse2};
+  }
 }
 #else
 Outcome evaluate_portable(const KernelArguments& a, bool t) { return evaluate_response_with<double>(a, t); }
@@ -910,6 +827,13 @@ FrequencySweep sweep(const LimbModel& model, const std::vector<double>& frequenc
   s.submodel = submodel;
   s.frequencies_hz = frequencies_hz;
   s.values.resize(frequencies_hz.size());
+  if (submodel == Submodel::full) {
+    std::vector<double> omegas;
+    omegas.reserve(frequencies_hz.size());
+    for (double hz : frequencies_hz) omegas.push_back(angular_frequency(hz));
+    ResponseBatch(model).full(omegas, s.values);
+    return s;
+  }
   ResponseWorkspace ws(model);
   for (std::size_t f = 0; f < frequencies_hz.size(); ++f) {
     const double w = angular_frequency(frequencies_hz[f]);
