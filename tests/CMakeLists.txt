@@ -12,3 +12,13 @@ target_compile_definitions(tremor_tests PRIVATE
   TREMOR_CLI="$<TARGET_FILE:tremor>")
 add_dependencies(tremor_tests tremor)
 catch_discover_tests(tremor_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The response kernels are compiled for AVX-512, AVX2 and baseline x86-64 and the CPU's widest
+# runs; these run the response tests again on the narrower ones (a CPU without a set runs its
+# widest instead, so they pass there too, testing what that CPU has).
+foreach(isa avx2 baseline)
+  add_test(NAME "response kernels with TREMOR_INSTRUCTION_SET=${isa}" COMMAND tremor_tests "[response]"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties("response kernels with TREMOR_INSTRUCTION_SET=${isa}" PROPERTIES
+                       ENVIRONMENT "TREMOR_INSTRUCTION_SET=${isa}")
+endforeach()

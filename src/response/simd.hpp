@@ -6,7 +6,9 @@
 // vector extensions give arithmetic on V without intrinsics. Elsewhere V is plain double.
 #pragma once
 
+#include <cstdlib>
 #include <cstring>
+#include <string>
 
 namespace tremor::simd {
 
@@ -122,13 +124,23 @@ enum class InstructionSet { baseline, avx2, avx512 };
 #define TREMOR_AVX512 gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")
 #define TREMOR_AVX2 gnu::target("avx2,fma")
 
-/// The widest instruction set this CPU runs: AVX-512 (F, DQ, VL), AVX2 with FMA, or SSE2.
+/// The widest instruction set this CPU runs: AVX-512 (F, DQ, VL), AVX2 with FMA, or SSE2. The
+/// environment variable TREMOR_INSTRUCTION_SET (baseline, avx2 or avx512) lowers it, so that the
+/// tests can run the narrower kernels on a wider CPU; it never raises it past the CPU.
 inline InstructionSet widest_instruction_set() {
   __builtin_cpu_init();
+  InstructionSet cpu = InstructionSet::baseline;
   if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
-    return InstructionSet::avx512;
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return InstructionSet::avx2;
-  return InstructionSet::baseline;
+    cpu = InstructionSet::avx512;
+  else if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+    cpu = InstructionSet::avx2;
+  const char* asked = std::getenv("TREMOR_INSTRUCTION_SET");
+  if (asked == nullptr) return cpu;
+  const std::string name(asked);
+  const InstructionSet wanted = name == "baseline" ? InstructionSet::baseline
+                                : name == "avx2"   ? InstructionSet::avx2
+                                                   : InstructionSet::avx512;
+  return static_cast<int>(wanted) < static_cast<int>(cpu) ? wanted : cpu;
 }
 #endif
 
