@@ -163,34 +163,35 @@ std::vector<double> angular_frequency_grid(const Options& o) {
 
 // One iteration is the whole grid, each point's G into its own preallocated matrix (as NumPy fills
 // its (frequencies, 7, 15) array), one core, nothing allocated inside the loop.
-template <class Evaluator>
-void run_sweep(benchmark::State& state, const LimbModel& model, const std::vector<double>& omegas, double flops) {
-  Evaluator evaluator(model);
-  std::vector<Eigen::MatrixXcd> g(omegas.size(), Eigen::MatrixXcd(model.dof_count(), model.muscle_count()));
+template <class EvaluateGrid>
+void time_grid(benchmark::State& state, const LimbModel& model, std::size_t grid_points, double flops,
+               EvaluateGrid&& evaluate) {
+  std::vector<Eigen::MatrixXcd> g(grid_points, Eigen::MatrixXcd(model.dof_count(), model.muscle_count()));
   for (auto _ : state) {
-    for (std::size_t f = 0; f < omegas.size(); ++f) evaluator.full(model, omegas[f], g[f]);
+    evaluate(g);
     benchmark::DoNotOptimize(g.data());
     benchmark::ClobberMemory();
   }
-  const double points = static_cast<double>(omegas.size()) * static_cast<double>(state.iterations());
+  const double points = static_cast<double>(grid_points) * static_cast<double>(state.iterations());
   state.counters["seconds_per_point"] =
       benchmark::Counter(points, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["flops_per_second"] = benchmark::Counter(points * flops, benchmark::Counter::kIsRate);
 }
 
+// One frequency at a time.
+template <class Evaluator>
+void run_sweep(benchmark::State& state, const LimbModel& model, const std::vector<double>& omegas, double flops) {
+  Evaluator evaluator(model);
+  time_grid(state, model, omegas.size(), flops, [&](std::vector<Eigen::MatrixXcd>& g) {
+    for (std::size_t f = 0; f < omegas.size(); ++f) evaluator.full(model, omegas[f], g[f]);
+  });
+}
+
 // The same grid through ResponseBatch: one call for the whole grid, W frequencies per vector.
 void run_batched_sweep(benchmark::State& state, const LimbModel& model, const std::vector<double>& omegas, double flops) {
   tremor::ResponseBatch batch(model);
-  std::vector<Eigen::MatrixXcd> g(omegas.size(), Eigen::MatrixXcd(model.dof_count(), model.muscle_count()));
-  for (auto _ : state) {
-    batch.full(omegas.data(), omegas.size(), g.data());
-    benchmark::DoNotOptimize(g.data());
-    benchmark::ClobberMemory();
-  }
-  const double points = static_cast<double>(omegas.size()) * static_cast<double>(state.iterations());
-  state.counters["seconds_per_point"] =
-      benchmark::Counter(points, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["flops_per_second"] = benchmark::Counter(points * flops, benchmark::Counter::kIsRate);
+  time_grid(state, model, omegas.size(), flops,
+            [&](std::vector<Eigen::MatrixXcd>& g) { batch.full(omegas.data(), omegas.size(), g.data()); });
   state.counters["pivoted_points"] = static_cast<double>(batch.pivoted_points());
 }
 
