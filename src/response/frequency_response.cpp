@@ -126,8 +126,6 @@ struct KernelArguments {
 
 enum class Outcome { done, layout_stale, pivots_changed };
 
-
-
 // G1 = C / ((1 + j w t1)(1 + j w t2)), with (1 + j x)(1 + j y) = (1 - x y) + j (x + y), into the
 // blocks a.gains (real `count` doubles, then imaginary) and as the first a.columns complex numbers
 // of a.gains_out. Padding lanes have C = 0 and so gain 0.
