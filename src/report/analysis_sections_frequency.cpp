@@ -149,12 +149,8 @@ std::optional<Section> magnitude_section(const Context& c) {
   if (ref_in_band) key.emplace_back(hz(fref) + " Hz", "lines dt 2 lc rgb \"#888888\"");
   m.after = panel_script(legend_panel(key, 0.1, 0.9, 1.0 - 28.0 / height, 1.0, 0));
   ReportFigure f;
-  f.figure.name = "fig_magnitude_ratios";
-  f.figure.width_px = 1200;
-  f.figure.height_px = height;
-  f.figure.body = multiplot_script(m);
-  f.figure.data_files = {"magnitude_ratios.csv"};
-  f.figure.description = "magnitude ratios over the band";
+  f.figure = {.name = "fig_magnitude_ratios", .width_px = 1200, .height_px = height, .body = multiplot_script(m),
+              .data_files = {"magnitude_ratios.csv"}, .description = "magnitude ratios over the band"};
   f.title = "magnitude ratios over the band";
   std::string lead;
   if (decreasing == pairs)
@@ -291,12 +287,8 @@ std::optional<Section> phasor_section(const Context& c) {
     m.panels.push_back(p);
   }
   ReportFigure f;
-  f.figure.name = "fig_phasors";
-  f.figure.width_px = width;
-  f.figure.height_px = height;
-  f.figure.body = multiplot_script(m);
-  f.figure.data_files = {"phasors.csv"};
-  f.figure.description = "phasors at the reference frequency";
+  f.figure = {.name = "fig_phasors", .width_px = width, .height_px = height, .body = multiplot_script(m),
+              .data_files = {"phasors.csv"}, .description = "phasors at the reference frequency"};
   f.title = "phasors at " + hz(ph.frequency_hz) + " Hz";
   f.caption = "Phasors at " + hz(ph.frequency_hz) + " Hz, one panel per DOF: each arrow is one " + c.input_word +
               "'s contribution G_ik for unit input (length: magnitude in " + c.mag_unit + "; angle: phase, counter-clockwise from the "
@@ -438,12 +430,9 @@ std::optional<Section> magnitude_table_section(const Context& c) {
                        ":(input_colour[int($0) % |input_colour| + 1]) with boxxyerror lc rgb variable notitle");
   std::string body = "set multiplot\n" + panel_script(heat) + panel_script(rowp) + panel_script(colp) + "unset multiplot\n";
   ReportFigure f;
-  f.figure.name = "fig_magnitude_table";
-  f.figure.width_px = width;
-  f.figure.height_px = height;
-  f.figure.body = body;
-  f.figure.data_files = {"magnitude_table.csv", "magnitude_row_means.csv", "magnitude_column_means.csv"};
-  f.figure.description = "magnitude table at the reference frequency";
+  f.figure = {.name = "fig_magnitude_table", .width_px = width, .height_px = height, .body = body,
+              .data_files = {"magnitude_table.csv", "magnitude_row_means.csv", "magnitude_column_means.csv"},
+              .description = "magnitude table at the reference frequency"};
   f.title = "magnitude table at " + hz(t.frequency_hz) + " Hz";
   f.caption = "Magnitude ratio of every pair at " + hz(t.frequency_hz) + " Hz (" + c.mag_unit + (log_colour ? ", log colour scale" : "") +
               "; the numbers are the values), with each DOF's mean over " + c.inputs_word + " at the right (where tremor goes) and each " +
@@ -556,12 +545,10 @@ std::optional<Section> top_contributors_section(const Context& c) {
   Panel b = category_panel("top_input_per_dof.csv", c.r.dofs, c.r.inputs, c.input_colours, "input_colour", top2, bottom2,
                            "largest contributor, per DOF", true);
   ReportFigure f;
-  f.figure.name = "fig_top_contributors";
-  f.figure.width_px = width;
-  f.figure.height_px = height;
-  f.figure.body = "set multiplot\n" + panel_script(a) + panel_script(b) + "unset multiplot\n";
-  f.figure.data_files = {"top_dof_per_input.csv", "top_input_per_dof.csv"};
-  f.figure.description = "largest tremor per input and largest contributor per DOF";
+  f.figure = {.name = "fig_top_contributors", .width_px = width, .height_px = height,
+              .body = "set multiplot\n" + panel_script(a) + panel_script(b) + "unset multiplot\n",
+              .data_files = {"top_dof_per_input.csv", "top_input_per_dof.csv"},
+              .description = "largest tremor per input and largest contributor per DOF"};
   f.title = "largest tremor per input and largest contributor per DOF";
   f.caption = "Top: for each " + c.input_word + " (row) and frequency, the DOF with the largest tremor, in the DOF colours used "
               "throughout. Bottom: for each DOF and frequency, the " + c.input_word + " contributing the most. Read unbroken horizontal "

@@ -160,12 +160,8 @@ std::optional<Section> coupling_section(const Context& c) {
     b.key = "top left font \",9\" samplen 1 spacing 0.9 box opaque";
     m.panels = {a, b};
     ReportFigure f;
-    f.figure.name = "fig_coupling";
-    f.figure.width_px = 1150;
-    f.figure.height_px = 560;
-    f.figure.body = multiplot_script(m);
-    f.figure.data_files = {"coupling.csv"};
-    f.figure.description = "coupling analysis";
+    f.figure = {.name = "fig_coupling", .width_px = 1150, .height_px = 560, .body = multiplot_script(m),
+                .data_files = {"coupling.csv"}, .description = "coupling analysis"};
     f.title = "coupling analysis";
     f.caption = "Coupling analysis at " + hz(cp.frequency_hz) + " Hz, every pair one point (log-log, " + c.mag_unit + "). (a) " +
                 cp.inertia_only_label + " against " + cp.geometry_only_label + ", coloured by DOF: points above the dashed y = x line "
@@ -304,12 +300,9 @@ std::optional<Section> sensitivity_section(const Context& c) {
       m.panels.push_back(p);
     }
     ReportFigure f;
-    f.figure.name = "fig_sensitivity_variants";
-    f.figure.width_px = width;
-    f.figure.height_px = height;
-    f.figure.body = multiplot_script(m);
-    f.figure.data_files = {"sensitivity_variants.csv"};
-    f.figure.description = "sensitivity of the summed magnitude per DOF to model variants";
+    f.figure = {.name = "fig_sensitivity_variants", .width_px = width, .height_px = height, .body = multiplot_script(m),
+                .data_files = {"sensitivity_variants.csv"},
+                .description = "sensitivity of the summed magnitude per DOF to model variants"};
     f.title = "sensitivity to model variants";
     f.caption = "Summed magnitude per DOF at " + hz(o.reference_frequency_hz) + " Hz (" + c.mag_unit + ", log scale) for each model variant, "
                 "one panel per kind of change; black dashed: the default model. Read whether the lines keep the default's shape "
@@ -476,12 +469,9 @@ std::optional<Section> sensitivity_section(const Context& c) {
     }
     m.panels = pp;
     ReportFigure f;
-    f.figure.name = "fig_sensitivity_pulses";
-    f.figure.width_px = width;
-    f.figure.height_px = height;
-    f.figure.body = multiplot_script(m);
-    f.figure.data_files = {"sensitivity_pulses.csv"};
-    f.figure.description = "sensitivity to the input pulse width and shape";
+    f.figure = {.name = "fig_sensitivity_pulses", .width_px = width, .height_px = height, .body = multiplot_script(m),
+                .data_files = {"sensitivity_pulses.csv"},
+                .description = "sensitivity to the input pulse width and shape"};
     f.title = "sensitivity to input pulse width and shape";
     std::vector<std::string> shown;
     if (W >= 2) shown.push_back("each triangle width");

@@ -237,12 +237,8 @@ std::optional<Section> time_domain_section(const Context& c) {
     m.panels.push_back(p);
   }
   ReportFigure f;
-  f.figure.name = "fig_time_domain";
-  f.figure.width_px = 900;
-  f.figure.height_px = height;
-  f.figure.body = multiplot_script(m);
-  f.figure.data_files = {"time_domain.csv"};
-  f.figure.description = "time-domain progression of " + td.input;
+  f.figure = {.name = "fig_time_domain", .width_px = 900, .height_px = height, .body = multiplot_script(m),
+              .data_files = {"time_domain.csv"}, .description = "time-domain progression of " + td.input};
   f.title = "time-domain progression of " + td.input;
   f.caption = "Time-domain progression of " + what + " through the model: " +
               (c.torque ? std::string("the torque input at every DOF (N m)")
@@ -380,12 +376,8 @@ std::optional<Section> impulse_section(const Context& c) {
   for (std::size_t i = 0; i < c.n; ++i) key.emplace_back(c.r.dofs[i], "lines lw 2 lc rgb " + gp_quote(c.dof_colours[i]));
   m.after = panel_script(legend_panel(key, 0.1, 0.9, 1.0 - 28.0 / height, 1.0, 0));
   ReportFigure f;
-  f.figure.name = "fig_impulse_responses";
-  f.figure.width_px = 1200;
-  f.figure.height_px = height;
-  f.figure.body = multiplot_script(m);
-  f.figure.data_files = {"impulse_responses.csv"};
-  f.figure.description = "impulse responses of every pair";
+  f.figure = {.name = "fig_impulse_responses", .width_px = 1200, .height_px = height, .body = multiplot_script(m),
+              .data_files = {"impulse_responses.csv"}, .description = "impulse responses of every pair"};
   f.title = "impulse responses";
   std::size_t fast = 0, slow = 0;
   for (std::size_t i = 0; i < c.n; ++i) {

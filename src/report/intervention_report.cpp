@@ -600,13 +600,8 @@ void write_evaluation_report(const EvaluationResult& r, const ResultsFolder& fol
     y.range = "[0:*]";
     Panel p = bar_chart_panel(c, "Tremor per DOF, mean over " + band_text(r.report_frequencies_hz), y);
     p.key = "top left";
-    Figure f;
-    f.name = "fig_tremor_band_mean";
-    f.width_px = 1000;
-    f.height_px = 560;
-    f.body = panel_script(p);
-    f.data_files = {c.file};
-    f.description = "band-mean tremor per DOF, baseline and each design";
+    Figure f{.name = "fig_tremor_band_mean", .width_px = 1000, .height_px = 560, .body = panel_script(p),
+             .data_files = {c.file}, .description = "band-mean tremor per DOF, baseline and each design"};
     figures.push_back({f, "band-mean tremor per DOF",
                        "Band-mean tremor at each DOF without intervention (grey) and with each design (colours): the "
                        "objective's DOF should fall; watch the others for tremor moved rather than removed."});
@@ -651,13 +646,9 @@ void write_evaluation_report(const EvaluationResult& r, const ResultsFolder& fol
                                " title " + gp_quote(r.designs[k].label));
       m.panels.push_back(legend);
     }
-    Figure f;
-    f.name = "fig_tremor_spectrum";
-    f.width_px = 1200;
-    f.height_px = 300 * m.rows + 80;
-    f.body = multiplot_script(m);
-    f.data_files = {"tremor_spectrum.csv"};
-    f.description = "tremor against frequency at each DOF, baseline and designs";
+    Figure f{.name = "fig_tremor_spectrum", .width_px = 1200, .height_px = 300 * m.rows + 80, .body = multiplot_script(m),
+             .data_files = {"tremor_spectrum.csv"},
+             .description = "tremor against frequency at each DOF, baseline and designs"};
     figures.push_back({f, "tremor against frequency",
                        "Tremor at each DOF across the report band without intervention (grey, thick) and with each "
                        "design: where a curve rises above the grey one, the design increases tremor there."});
@@ -678,13 +669,9 @@ void write_evaluation_report(const EvaluationResult& r, const ResultsFolder& fol
       p.plots.push_back(line_clause(s));
     }
     p.key = "outside right";
-    Figure f;
-    f.name = "fig_objective";
-    f.width_px = 1000;
-    f.height_px = 480;
-    f.body = panel_script(p);
-    f.data_files = {"objective_per_frequency.csv"};
-    f.description = "the objective per frequency, baseline and designs";
+    Figure f{.name = "fig_objective", .width_px = 1000, .height_px = 480, .body = panel_script(p),
+             .data_files = {"objective_per_frequency.csv"},
+             .description = "the objective per frequency, baseline and designs"};
     figures.push_back({f, "objective per frequency",
                        "The objective J(w) at each of its frequencies, before (grey) and with each design; the "
                        "objective itself aggregates these (" + to_string(r.objective.aggregation) + ")."});
@@ -1104,13 +1091,9 @@ void write_sweep_report(const SweepResult& s, const InterventionProblem& problem
     h.y_label = "added at";
     Panel p = ratio_panel(h);
     p.settings += "set lmargin 9\nset rmargin 14\nset bmargin 8\n";
-    Figure f;
-    f.name = "fig_sweep_objective";
-    f.width_px = static_cast<int>(260 + 80 * cols.size());
-    f.height_px = static_cast<int>(260 + 48 * n);
-    f.body = panel_script(p);
-    f.data_files = {h.file};
-    f.description = "objective ratio of every kind, place and scale";
+    Figure f{.name = "fig_sweep_objective", .width_px = static_cast<int>(260 + 80 * cols.size()),
+             .height_px = static_cast<int>(260 + 48 * n), .body = panel_script(p), .data_files = {h.file},
+             .description = "objective ratio of every kind, place and scale"};
     figures.push_back({f, "objective ratio overview",
                        "The objective (" + weighted_name + ", aggregated over frequency) with the element added over without, for "
                        "each DOF where it is added (rows) and each kind and amount (columns). Red cells are where adding it "
@@ -1162,13 +1145,9 @@ void write_sweep_report(const SweepResult& s, const InterventionProblem& problem
         h.colour_box = sc + 1 == ns;
         m.panels.push_back(ratio_panel(h));
       }
-      Figure f;
-      f.name = "fig_sweep_band_" + kind;
-      f.width_px = static_cast<int>(120 + 430 * ns);
-      f.height_px = 560;
-      f.body = multiplot_script(m);
-      f.data_files = band_files;
-      f.description = "band-mean tremor ratio of added " + kind + ", where added x measured, per scale";
+      Figure f{.name = "fig_sweep_band_" + kind, .width_px = static_cast<int>(120 + 430 * ns), .height_px = 560,
+               .body = multiplot_script(m), .data_files = band_files,
+               .description = "band-mean tremor ratio of added " + kind + ", where added x measured, per scale"};
       figures.push_back({f, "added " + kind + ", band-mean ratio per DOF",
                          "Added " + kind + " at each DOF (rows), in the panels' multiples of that DOF's own diagonal " + kind_symbol(kind) +
                              ": band-mean tremor at each DOF (columns) with it over without. Red: the " + kind +
@@ -1196,13 +1175,10 @@ void write_sweep_report(const SweepResult& s, const InterventionProblem& problem
         h.y_label = "added at";
         m.panels.push_back(ratio_panel(h));
       }
-      Figure f;
-      f.name = "fig_sweep_weighted_" + kind;
-      f.width_px = static_cast<int>(std::max<std::size_t>(900, 200 + 58 * nf));
-      f.height_px = static_cast<int>(120 + 300 * ns);
-      f.body = multiplot_script(m);
-      f.data_files = weighted_files;
-      f.description = "weighted tremor ratio of added " + kind + ", where added x frequency, per scale";
+      Figure f{.name = "fig_sweep_weighted_" + kind,
+               .width_px = static_cast<int>(std::max<std::size_t>(900, 200 + 58 * nf)),
+               .height_px = static_cast<int>(120 + 300 * ns), .body = multiplot_script(m), .data_files = weighted_files,
+               .description = "weighted tremor ratio of added " + kind + ", where added x frequency, per scale"};
       figures.push_back({f, "added " + kind + ", objective-relevant ratio per frequency",
                          "Added " + kind + " at each DOF (rows): " + weighted_name +
                              " (the objective's DOF) with it over without, at each frequency of the band (columns), one panel "
@@ -1249,13 +1225,10 @@ void write_sweep_report(const SweepResult& s, const InterventionProblem& problem
     h.title = weighted_name + " per frequency";
     h.x_label = "frequency (Hz)";
     m.panels.push_back(ratio_panel(h));
-    Figure f;
-    f.name = "fig_sweep_hand_mass";
-    f.width_px = static_cast<int>(std::max<std::size_t>(900, 200 + 58 * nf));
-    f.height_px = static_cast<int>(200 + 2 * (90 + 40 * ns));
-    f.body = multiplot_script(m);
-    f.data_files = {"heat_band_hand_mass.csv", "heat_weighted_hand_mass.csv"};
-    f.description = "tremor ratio of a hand mass";
+    Figure f{.name = "fig_sweep_hand_mass", .width_px = static_cast<int>(std::max<std::size_t>(900, 200 + 58 * nf)),
+             .height_px = static_cast<int>(200 + 2 * (90 + 40 * ns)), .body = multiplot_script(m),
+             .data_files = {"heat_band_hand_mass.csv", "heat_weighted_hand_mass.csv"},
+             .description = "tremor ratio of a hand mass"};
     figures.push_back({f, "hand mass",
                        "A mass held in the hand (rows: its size): band-mean tremor at each DOF (top) and " + weighted_name +
                            " at each frequency (bottom), with it over without."});
