@@ -192,13 +192,7 @@ OptimiserResult minimise_ipopt(const OptimisationProblem& p, const OptimiserSpec
   OptimiserResult r;
   r.algorithm = "ipopt";
   r.x = p.start;
-  try {
-    r.objective_start = p.objective(p.start, nullptr);
-  } catch (const std::exception& e) {
-    r.status = OptimiserStatus::forced_stop;
-    r.message = std::string("the objective failed at the start: ") + e.what();
-    return r;
-  }
+  if (!evaluate_start(p, r)) return r;
   Ipopt::SmartPtr<Nlp> nlp = new Nlp(p);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", spec.verbose ? 5 : 0);

@@ -183,13 +183,7 @@ OptimiserResult minimise_nlopt(const OptimisationProblem& p, const OptimiserSpec
       return r;
     }
   }
-  try {
-    r.objective_start = p.objective(p.start, nullptr);
-  } catch (const std::exception& e) {
-    r.status = OptimiserStatus::forced_stop;
-    r.message = std::string("the objective failed at the start: ") + e.what();
-    return r;
-  }
+  if (!evaluate_start(p, r)) return r;
   std::vector<double> x(p.start.data(), p.start.data() + n);
   for (unsigned i = 0; i < n; ++i) x[i] = std::min(std::max(x[i], p.lower(i)), p.upper(i));
   double f = 0;

@@ -53,6 +53,17 @@ OptimiserResult minimise(const OptimisationProblem& problem, const OptimiserSpec
 
 namespace optimise_detail {
 
+bool evaluate_start(const OptimisationProblem& p, OptimiserResult& r) {
+  try {
+    r.objective_start = p.objective(p.start, nullptr);
+    return true;
+  } catch (const std::exception& e) {
+    r.status = OptimiserStatus::forced_stop;
+    r.message = std::string("the objective failed at the start: ") + e.what();
+    return false;
+  }
+}
+
 void finish(const OptimisationProblem& p, OptimiserResult& r) {
   if (r.x.size() != p.start.size()) r.x = p.start;
   r.x = r.x.cwiseMax(p.lower).cwiseMin(p.upper);

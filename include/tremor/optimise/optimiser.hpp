@@ -72,6 +72,9 @@ OptimiserResult minimise_nlopt(const OptimisationProblem& problem, const Optimis
 OptimiserResult minimise_ipopt(const OptimisationProblem& problem, const OptimiserSpec& spec);
 /// Clips x to the bounds, re-evaluates f and c there, and fills the result's fields.
 void finish(const OptimisationProblem& problem, OptimiserResult& result);
+/// The objective at the start into result.objective_start; false, with a forced_stop status and
+/// the exception's message, if it throws.
+bool evaluate_start(const OptimisationProblem& problem, OptimiserResult& result);
 }  // namespace optimise_detail
 
 }  // namespace tremor
