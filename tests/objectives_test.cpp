@@ -59,6 +59,15 @@ double worst_gradient_error(const DesignEvaluator& ev, const Eigen::VectorXd& x)
   return worst;
 }
 
+// The tremor of the one DOF at one frequency.
+TremorObjectiveSpec one_dof_at(double frequency_hz) {
+  TremorObjectiveSpec spec;
+  spec.aggregation = FrequencyAggregation::single;
+  spec.frequencies_hz = {frequency_hz};
+  spec.output_weights = Eigen::VectorXd::Ones(1);
+  return spec;
+}
+
 }  // namespace
 
 TEST_CASE("1-DOF: the objective is |G| in closed form, and its stiffness and damping derivatives", "[objectives]") {
@@ -66,11 +75,7 @@ TEST_CASE("1-DOF: the objective is |G| in closed form, and its stiffness and dam
   const LimbModel m = test::one_dof_model(i, d, k, r, c, t1, t2);
   Design design;
   design.interventions = {joint("J", {"damping", "stiffness"}, 100.0)};
-  TremorObjectiveSpec spec;
-  spec.aggregation = FrequencyAggregation::single;
-  spec.frequencies_hz = {f};
-  spec.output_weights = Eigen::VectorXd::Ones(1);
-  const DesignEvaluator ev(DesignMap(m, design), spec);
+  const DesignEvaluator ev(DesignMap(m, design), one_dof_at(f));
   const double w = angular_frequency(f);
   for (double dd : {0.0, 0.1, 1.0})
     for (double dk : {0.0, 5.0, 14.2, 30.0}) {
@@ -95,11 +100,7 @@ TEST_CASE("1-DOF: the worst added stiffness puts the resonance at the tremor fre
   const LimbModel m = test::one_dof_model(i, 0.05, k);
   Design design;
   design.interventions = {joint("J", {"stiffness"}, 100.0)};
-  TremorObjectiveSpec spec;
-  spec.aggregation = FrequencyAggregation::single;
-  spec.frequencies_hz = {f};
-  spec.output_weights = Eigen::VectorXd::Ones(1);
-  const DesignEvaluator ev(DesignMap(m, design), spec);
+  const DesignEvaluator ev(DesignMap(m, design), one_dof_at(f));
   const double w = angular_frequency(f);
   const double worst = w * w * i - k;  // k + dk = w^2 I
   Eigen::VectorXd x(1), g;
