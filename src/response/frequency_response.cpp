@@ -836,7 +836,7 @@ FrequencySweep sweep(const LimbModel& model, const std::vector<double>& frequenc
   for (std::size_t f = 0; f < frequencies_hz.size(); ++f) {
     const double w = angular_frequency(frequencies_hz[f]);
     switch (submodel) {
-      case Submodel::full: ws.full(model, w, s.values[f]); break;
+      case Submodel::full: break;  // computed above, a batch of frequencies at a time
       case Submodel::force: ws.force(model, w, s.values[f]); break;
       case Submodel::impedance: ws.impedance(model, w, s.values[f]); break;
       case Submodel::excitation: s.values[f] = excitation_gains(model, w).asDiagonal(); break;
