@@ -92,21 +92,18 @@ Eigen::MatrixXd output_map_of(const LimbModel& model, const TremorObjectiveSpec&
 
 // Everything about one frequency that the objective and its gradient need.
 struct FrequencyTerms {
-  Eigen::PartialPivLU<Eigen::MatrixXcd> lu;
   Eigen::MatrixXcd unit;    // F = Z^-1 M diag(g1): response per newton of peak force (n x m)
   Eigen::MatrixXcd g;       // G = F diag(C)
   Eigen::VectorXd tremor;   // T_r
   Eigen::MatrixXcd weight;  // W^Y (outputs x m): dJ = Re sum W^Y o dY
 };
 
+// The terms at frequency f; `ws` (of this model) keeps the factorisation of Z(w) for the adjoint.
 void evaluate_frequency(const LimbModel& model, const TremorObjectiveSpec& s, const Eigen::MatrixXd& p, double f, bool weights,
-                        FrequencyTerms& t) {
+                        ResponseWorkspace& ws, FrequencyTerms& t) {
   const double w = angular_frequency(f);
-  const Eigen::Index n = model.dof_count(), m = model.muscle_count();
-  Eigen::MatrixXcd z(n, n);
-  z.real() = model.stiffness - w * w * model.inertia;
-  z.imag() = w * model.damping;
-  t.lu.compute(z);
+  const Eigen::Index m = model.muscle_count();
+  ws.force(model, w, t.unit);  // Z^-1 M
   Eigen::VectorXcd g1(m);
   Eigen::VectorXd c(m);
   for (Eigen::Index k = 0; k < m; ++k) {
@@ -114,7 +111,7 @@ void evaluate_frequency(const LimbModel& model, const TremorObjectiveSpec& s, co
     g1(k) = 1.0 / (Complex(1.0, w * mu.t1_s) * Complex(1.0, w * mu.t2_s));
     c(k) = mu.peak_force_n;
   }
-  t.unit = t.lu.solve(model.moment_arm_m.cast<Complex>()) * g1.asDiagonal();
+  t.unit *= g1.asDiagonal();
   t.g = t.unit * c.asDiagonal();
   const Eigen::MatrixXcd y = p.cast<Complex>() * t.g;
   const Eigen::Index r = y.rows();
@@ -173,9 +170,10 @@ bool touches_impedance(const ModelDirection& d) {
 Eigen::MatrixXd tremor_per_output(const LimbModel& model, const TremorObjectiveSpec& spec, const std::vector<double>& freqs) {
   const Eigen::MatrixXd p = output_map_of(model, spec);
   Eigen::MatrixXd out(p.rows(), static_cast<Eigen::Index>(freqs.size()));
+  ResponseWorkspace ws(model);
   FrequencyTerms t;
   for (std::size_t f = 0; f < freqs.size(); ++f) {
-    evaluate_frequency(model, spec, p, freqs[f], false, t);
+    evaluate_frequency(model, spec, p, freqs[f], false, ws, t);
     out.col(static_cast<Eigen::Index>(f)) = t.tremor;
   }
   return out;
@@ -234,8 +232,12 @@ DesignEvaluator::DesignEvaluator(DesignMap map, TremorObjectiveSpec spec, Constr
     for (std::size_t f = 0; f < vf.size(); ++f) {
       const Eigen::MatrixXcd g3 = transfer_matrix(b, vf[f], Submodel::impedance);
       base_voluntary_.col(static_cast<Eigen::Index>(f)) = g3.diagonal().cwiseAbs();
+      for (const std::string& dof : b.dof_names)
+        constraint_names_.push_back("voluntary " + dof + " at " + std::to_string(vf[f]).substr(0, 4) + " Hz");
     }
   }
+  if (constraints_.max_added_mass_kg) constraint_names_.push_back("added mass");
+  if (constraints_.max_weakness_n) constraint_names_.push_back("weakness");
 }
 
 Eigen::VectorXd DesignEvaluator::objective_per_frequency(const Eigen::VectorXd& x, Eigen::MatrixXd* gradient) const {
@@ -244,10 +246,12 @@ Eigen::VectorXd DesignEvaluator::objective_per_frequency(const Eigen::VectorXd& 
   const Eigen::Index nx = map_.size();
   Eigen::VectorXd jf(nf);
   if (gradient) gradient->setZero(nx, nf);
+  ResponseWorkspace ws(model);
   FrequencyTerms t;
+  Eigen::MatrixXcd lambda;
   for (Eigen::Index f = 0; f < nf; ++f) {
     const double hz = spec_.frequencies_hz[static_cast<std::size_t>(f)];
-    evaluate_frequency(model, spec_, output_map_, hz, gradient != nullptr, t);
+    evaluate_frequency(model, spec_, output_map_, hz, gradient != nullptr, ws, t);
     jf(f) = spec_.output_weights.dot(t.tremor);
     if (!gradient) continue;
     const double w = angular_frequency(hz);
@@ -260,7 +264,7 @@ Eigen::VectorXd DesignEvaluator::objective_per_frequency(const Eigen::VectorXd& 
       double dj = 0;
       if (touches_impedance(d)) {
         if (!have_s) {
-          const Eigen::MatrixXcd lambda = t.lu.solve(wg);
+          ws.solve(wg, lambda);
           s = t.g * lambda.transpose();
           have_s = true;
         }
@@ -285,34 +289,34 @@ double DesignEvaluator::objective(const Eigen::VectorXd& x, Eigen::VectorXd* gra
   return aggregate_frequencies(spec_, jf, gradient ? &djf : nullptr, gradient);
 }
 
-Eigen::Index DesignEvaluator::constraint_count() const {
-  Eigen::Index c = 0;
-  if (constraints_.voluntary) c += base_voluntary_.size();
-  if (constraints_.max_added_mass_kg) ++c;
-  if (constraints_.max_weakness_n) ++c;
-  return c;
-}
-
 ConstraintValues DesignEvaluator::constraints(const Eigen::VectorXd& x, bool with_jacobian) const {
   ConstraintValues out;
-  const Eigen::Index nc = constraint_count(), nx = map_.size();
-  out.values.resize(nc);
-  if (with_jacobian) out.jacobian.setZero(nc, nx);
+  out.names = constraint_names_;
+  out.values.resize(constraint_count());
+  constraints(x, out.values, with_jacobian ? &out.jacobian : nullptr);
+  return out;
+}
+
+void DesignEvaluator::constraints(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> values,
+                                  Eigen::MatrixXd* jacobian) const {
+  const Eigen::Index nx = map_.size();
+  if (jacobian) jacobian->setZero(constraint_count(), nx);
   Eigen::Index row = 0;
   if (constraints_.voluntary) {
     const LimbModel model = map_.apply_checked(x);
     const auto& vf = constraints_.voluntary->frequencies_hz;
     const double keep = 1.0 - constraints_.voluntary->max_loss;
     const Eigen::Index n = model.dof_count();
+    ResponseWorkspace ws(model);
+    Eigen::MatrixXcd g3;
     for (std::size_t f = 0; f < vf.size(); ++f) {
       const double w = angular_frequency(vf[f]);
-      const Eigen::MatrixXcd g3 = transfer_matrix(model, vf[f], Submodel::impedance);
+      ws.impedance(model, w, g3);
       for (Eigen::Index i = 0; i < n; ++i) {
         const Complex gii = g3(i, i);
         const double mag = std::abs(gii);
-        out.names.push_back("voluntary " + model.dof_names[static_cast<std::size_t>(i)] + " at " + std::to_string(vf[f]).substr(0, 4) + " Hz");
-        out.values(row) = keep * base_voluntary_(i, static_cast<Eigen::Index>(f)) - mag;
-        if (with_jacobian && mag > 0) {
+        values(row) = keep * base_voluntary_(i, static_cast<Eigen::Index>(f)) - mag;
+        if (jacobian && mag > 0) {
           for (Eigen::Index j = 0; j < nx; ++j) {
             const ModelDirection& d = map_.direction(j);
             if (!touches_impedance(d)) continue;
@@ -324,7 +328,7 @@ ConstraintValues DesignEvaluator::constraints(const Eigen::VectorXd& x, bool wit
             } else {
               dgii = -(g3.col(i).transpose() * dz_of(d, w) * g3.col(i))(0, 0);
             }
-            out.jacobian(row, j) = -(std::conj(gii) * dgii).real() / mag;
+            (*jacobian)(row, j) = -(std::conj(gii) * dgii).real() / mag;
           }
         }
         ++row;
@@ -333,19 +337,16 @@ ConstraintValues DesignEvaluator::constraints(const Eigen::VectorXd& x, bool wit
   }
   if (constraints_.max_added_mass_kg) {
     Eigen::VectorXd g;
-    out.names.push_back("added mass");
-    out.values(row) = map_.added_mass_kg(x, &g) - *constraints_.max_added_mass_kg;
-    if (with_jacobian) out.jacobian.row(row) = g.transpose();
+    values(row) = map_.added_mass_kg(x, jacobian ? &g : nullptr) - *constraints_.max_added_mass_kg;
+    if (jacobian) jacobian->row(row) = g.transpose();
     ++row;
   }
   if (constraints_.max_weakness_n) {
     Eigen::VectorXd g;
-    out.names.push_back("weakness");
-    out.values(row) = map_.weakness_n(x, &g) - *constraints_.max_weakness_n;
-    if (with_jacobian) out.jacobian.row(row) = g.transpose();
+    values(row) = map_.weakness_n(x, jacobian ? &g : nullptr) - *constraints_.max_weakness_n;
+    if (jacobian) jacobian->row(row) = g.transpose();
     ++row;
   }
-  return out;
 }
 
 }  // namespace tremor

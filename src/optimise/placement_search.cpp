@@ -131,21 +131,19 @@ void PostureSetEvaluator::constraints(const Eigen::VectorXd& x, Eigen::VectorXd&
   values.resize(constraint_count_);
   if (jacobian) jacobian->resize(constraint_count_, x.size());
   Eigen::Index row = 0;
+  Eigen::MatrixXd block;
   for (const auto& ev : evaluators_) {
-    const ConstraintValues c = ev.constraints(x, jacobian != nullptr);
-    const Eigen::Index k = c.values.size();
-    values.segment(row, k) = c.values;
-    if (jacobian) jacobian->middleRows(row, k) = c.jacobian;
+    const Eigen::Index k = ev.constraint_count();
+    ev.constraints(x, values.segment(row, k), jacobian ? &block : nullptr);
+    if (jacobian) jacobian->middleRows(row, k) = block;
     row += k;
   }
 }
 
 std::vector<std::string> PostureSetEvaluator::constraint_names() const {
   std::vector<std::string> out;
-  for (const auto& ev : evaluators_) {
-    const ConstraintValues c = ev.constraints(lower_);
-    for (const auto& n : c.names) out.push_back(evaluators_.size() > 1 ? ev.map().base().name + ": " + n : n);
-  }
+  for (const auto& ev : evaluators_)
+    for (const auto& n : ev.constraint_names()) out.push_back(evaluators_.size() > 1 ? ev.map().base().name + ": " + n : n);
   return out;
 }
 

@@ -97,8 +97,14 @@ class DesignEvaluator {
   double objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient = nullptr) const;
   /// J(w) at each objective frequency, and its gradient columns on request.
   Eigen::VectorXd objective_per_frequency(const Eigen::VectorXd& x, Eigen::MatrixXd* gradient = nullptr) const;
+  /// c(x) with the constraints' names, and the Jacobian on request (for reports and tests).
   ConstraintValues constraints(const Eigen::VectorXd& x, bool with_jacobian = false) const;
-  Eigen::Index constraint_count() const;
+  /// c(x) into `values` (constraint_count() rows) and, when non-null, the Jacobian into
+  /// `jacobian` (resized): the optimisers' path, without names.
+  void constraints(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> values, Eigen::MatrixXd* jacobian) const;
+  Eigen::Index constraint_count() const { return static_cast<Eigen::Index>(constraint_names_.size()); }
+  /// The constraints' names, in the order of their values.
+  const std::vector<std::string>& constraint_names() const { return constraint_names_; }
 
  private:
   DesignMap map_;
@@ -106,6 +112,7 @@ class DesignEvaluator {
   ConstraintSpec constraints_;
   Eigen::MatrixXd output_map_;             ///< P: outputs x n
   Eigen::MatrixXd base_voluntary_;         ///< n x voluntary frequencies: |G3_ii(base)|
+  std::vector<std::string> constraint_names_;
 };
 
 }  // namespace tremor
