@@ -10,11 +10,7 @@
 namespace tremor::cli {
 
 Command add_analyse(CLI::App& app) {
-  struct Opts {
-    std::string problem, out, gnuplot = "gnuplot";
-    bool force = false, no_plots = false, quiet = false;
-  };
-  auto o = std::make_shared<Opts>();
+  auto o = std::make_shared<FolderOptions>();
   CLI::App* sub = app.add_subcommand(
       "analyse",
       "Reproduce the tremor-propagation study (Corie & Charles 2019; torque input: Davidson & Charles 2017)\n"
@@ -22,12 +18,7 @@ Command add_analyse(CLI::App& app) {
       "and resonances, phasors, the magnitude table, largest contributors, coupling analysis, sensitivity,\n"
       "and principles 1-4 checked. Writes report.md, analysis.json, CSVs and figures (SVG, PNG).");
   sub->alias("analyze");
-  sub->add_option("problem", o->problem, "Analysis problem JSON (problems/corie2019.json, ...)")->required();
-  sub->add_option("--out", o->out, "Results folder to create (default results/<problem name>)");
-  sub->add_flag("--force", o->force, "Replace the results folder if it exists");
-  sub->add_flag("--no-plots", o->no_plots, "Skip the figures (everything else is written)");
-  sub->add_option("--gnuplot", o->gnuplot, "gnuplot executable")->capture_default_str();
-  sub->add_flag("--quiet", o->quiet, "No progress lines on stderr");
+  add_folder_options(sub, *o, "Analysis problem JSON (format tremor-analysis-problem/1; problems/corie2019.json, ...)");
   return {sub, [o]() {
             const auto start = std::chrono::steady_clock::now();
             const AnalysisProblem problem = load_analysis_problem(o->problem);
@@ -43,8 +34,7 @@ Command add_analyse(CLI::App& app) {
             ro.gnuplot = o->gnuplot;
             write_analysis_report(result, folder, ro);
             folder.commit();
-            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            if (!o->quiet) std::cerr << "\nanalyse: wrote " << folder.target().string() << " in " << seconds << " s\n";
+            if (!o->quiet) std::cerr << "\nanalyse: wrote " << folder.target().string() << " in " << seconds_since(start) << " s\n";
             return 0;
           }};
 }

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -39,5 +40,16 @@ std::vector<double> parse_band(const std::string& text);
 void emit(const std::string& path, const std::string& text);
 /// A progress line on stderr (only when stderr is a terminal or `force`).
 void progress(const std::string& line);
+
+/// The options of every command that turns a problem file into a results folder.
+struct FolderOptions {
+  std::string problem, out, gnuplot = "gnuplot";
+  bool force = false, no_plots = false, quiet = false;
+};
+/// Adds them to `sub`: the problem file (described by `problem_help`), --out, --force,
+/// --no-plots, --gnuplot and --quiet.
+void add_folder_options(CLI::App* sub, FolderOptions& options, const std::string& problem_help);
+/// Seconds elapsed since `start` (steady clock), for the commands' closing line.
+double seconds_since(std::chrono::steady_clock::time_point start);
 
 }  // namespace tremor::cli

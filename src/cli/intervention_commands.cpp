@@ -14,29 +14,14 @@ namespace tremor::cli {
 
 namespace {
 
-struct FolderOptions {
-  std::string problem, out, gnuplot = "gnuplot";
-  bool force = false, no_plots = false, quiet = false;
-};
-
-void add_folder_options(CLI::App* sub, FolderOptions& o) {
-  sub->add_option("problem", o.problem,
-                  "Intervention problem JSON (format tremor-intervention-problem/1; problems/*.json)")->required();
-  sub->add_option("--out", o.out, "Results folder to create (default results/<problem name>); written whole or not at all");
-  sub->add_flag("--force", o.force, "Replace the results folder if it exists (only once the new one is complete)");
-  sub->add_flag("--no-plots", o.no_plots, "Skip the figures (their gnuplot scripts, the CSVs and everything else are still written)");
-  sub->add_option("--gnuplot", o.gnuplot, "gnuplot executable used to draw the figures (SVG and PNG)")->capture_default_str();
-  sub->add_flag("--quiet", o.quiet, "No progress lines on stderr");
-}
+constexpr const char* intervention_problem_help =
+    "Intervention problem JSON (format tremor-intervention-problem/1; problems/*.json)";
 
 /// A design that cannot be applied or makes the model unphysical is a bad problem file.
 [[noreturn]] void refuse(const std::string& path, const std::string& pointer, const std::string& expected, const DesignError& e) {
   throw InputError(path, pointer, expected, e.what());
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 }  // namespace
 
@@ -61,7 +46,7 @@ Command add_evaluate(CLI::App& app) {
       "a hand mass on a model without a hand Jacobian, no interventions, or a design that makes the model\n"
       "unphysical), with the file, the JSON pointer, what was expected and what was found; 1 failed run\n"
       "(for example gnuplot missing, or the results folder exists without --force).");
-  add_folder_options(sub, *o);
+  add_folder_options(sub, *o, intervention_problem_help);
   return {sub, [o]() {
             const auto start = std::chrono::steady_clock::now();
             auto say = [&](const std::string& line) {
@@ -114,7 +99,7 @@ Command add_sweep(CLI::App& app) {
       "heatmaps (SVG, PNG, gnuplot scripts) coloured on a log scale about 1: red worse, blue better.\n"
       "Exit codes: 0 written; 2 bad problem file or option (with the file, JSON pointer, expected and\n"
       "found); 1 failed run (for example gnuplot missing, or the results folder exists without --force).");
-  add_folder_options(sub, *o);
+  add_folder_options(sub, *o, intervention_problem_help);
   sub->add_option("--scales", o->scales,
                   "Multiples of each DOF's own diagonal value (and of the reference mass) to add, replacing the\n"
                   "problem's sweep.scales; comma-separated, each positive (for example 0.25,1,4)")

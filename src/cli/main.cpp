@@ -4,11 +4,13 @@
 #include "tremor/io/input_error.hpp"
 #include "tremor/model/limb_model.hpp"
 #include "tremor/report/files.hpp"
-
-#include <cstdio>
-#include <sstream>
 #include "tremor/response/frequency_response.hpp"
+
+#include <chrono>
+#include <cstdio>
 #include <iostream>
+#include <sstream>
+
 #include <unistd.h>
 
 namespace tremor::cli {
@@ -38,6 +40,19 @@ void emit(const std::string& path, const std::string& text) {
 void progress(const std::string& line) {
   if (::isatty(STDERR_FILENO)) std::cerr << "\r" << line << "\033[K" << std::flush;
   else std::cerr << line << "\n";
+}
+
+void add_folder_options(CLI::App* sub, FolderOptions& o, const std::string& problem_help) {
+  sub->add_option("problem", o.problem, problem_help)->required();
+  sub->add_option("--out", o.out, "Results folder to create (default results/<problem name>); written whole or not at all");
+  sub->add_flag("--force", o.force, "Replace the results folder if it exists (only once the new one is complete)");
+  sub->add_flag("--no-plots", o.no_plots, "Skip the figures (their gnuplot scripts, the CSVs and everything else are still written)");
+  sub->add_option("--gnuplot", o.gnuplot, "gnuplot executable used to draw the figures (SVG and PNG)")->capture_default_str();
+  sub->add_flag("--quiet", o.quiet, "No progress lines on stderr");
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace tremor::cli

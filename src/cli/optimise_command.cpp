@@ -12,9 +12,8 @@
 namespace tremor::cli {
 
 Command add_optimise(CLI::App& app) {
-  struct Opts {
-    std::string problem, out, gnuplot = "gnuplot", library, algorithm;
-    bool force = false, no_plots = false, quiet = false;
+  struct Opts : FolderOptions {
+    std::string library, algorithm;
     int threads = 0;
   };
   auto o = std::make_shared<Opts>();
@@ -24,15 +23,10 @@ Command add_optimise(CLI::App& app) {
       "(within the device limits), optimise the amounts of each with NLopt or Ipopt, and rank them.\n"
       "Writes ranking.md, ranking.csv, ranking.json and figures into the results folder.");
   sub->alias("optimize");
-  sub->add_option("problem", o->problem, "Intervention problem JSON with \"candidates\" and \"search\" (problems/default.json, ...)")->required();
-  sub->add_option("--out", o->out, "Results folder to create (default results/<problem name>)");
-  sub->add_flag("--force", o->force, "Replace the results folder if it exists");
-  sub->add_flag("--no-plots", o->no_plots, "Skip the figures (everything else is written)");
-  sub->add_option("--gnuplot", o->gnuplot, "gnuplot executable")->capture_default_str();
+  add_folder_options(sub, *o, "Intervention problem JSON with \"candidates\" and \"search\" (problems/default.json, ...)");
   sub->add_option("--library", o->library, "Override the problem's optimiser library: nlopt or ipopt");
   sub->add_option("--algorithm", o->algorithm, "Override the NLopt algorithm (LD_SLSQP, LD_MMA, LN_COBYLA, LN_BOBYQA, GN_DIRECT_L, ...)");
   sub->add_option("--threads", o->threads, "Placements optimised at once (default: the problem's, 2)")->check(CLI::Range(1, 64));
-  sub->add_flag("--quiet", o->quiet, "No progress on stderr");
   return {sub, [o]() {
             const auto start = std::chrono::steady_clock::now();
             InterventionProblem problem = load_intervention_problem(o->problem);
@@ -66,7 +60,7 @@ Command add_optimise(CLI::App& app) {
             ro.gnuplot = o->gnuplot;
             write_ranking_report(problem, result, folder, ro);
             folder.commit();
-            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const double seconds = seconds_since(start);
             if (!o->quiet) {
               std::cerr << "\n";
               const PlacementResult* best = nullptr;
