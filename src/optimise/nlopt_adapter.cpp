@@ -159,29 +159,25 @@ OptimiserResult minimise_nlopt(const OptimisationProblem& p, const OptimiserSpec
     nlopt_set_maxeval(local.get(), spec.max_evaluations);
     nlopt_set_local_optimizer(opt.get(), local.get());
   }
-  if (p.constraint_count > 0) {
-    const std::vector<double> tol(static_cast<std::size_t>(p.constraint_count), spec.constraint_tolerance);
-    const nlopt_result cr = nlopt_add_inequality_mconstraint(opt.get(), static_cast<unsigned>(p.constraint_count), constraint_callback,
-                                                              &state, tol.data());
-    if (cr < 0) {
-      r.status = OptimiserStatus::invalid_input;
-      r.message = "NLopt algorithm " + spec.algorithm + " refused the constraints";
-      return r;
-    }
+  // Inequalities and equalities each have a callback state of their own.
+  auto add_constraints = [&](Eigen::Index count, CallbackState& s, bool equalities) {
+    const std::vector<double> tol(static_cast<std::size_t>(count), spec.constraint_tolerance);
+    const auto add = equalities ? nlopt_add_equality_mconstraint : nlopt_add_inequality_mconstraint;
+    return add(opt.get(), static_cast<unsigned>(count), constraint_callback, &s, tol.data()) >= 0;
+  };
+  if (p.constraint_count > 0 && !add_constraints(p.constraint_count, state, false)) {
+    r.status = OptimiserStatus::invalid_input;
+    r.message = "NLopt algorithm " + spec.algorithm + " refused the constraints";
+    return r;
   }
   CallbackState equality_state;
-  if (p.equality_count > 0) {
-    equality_state.problem = &p;
-    equality_state.opt = opt.get();
-    equality_state.equalities = true;
-    const std::vector<double> tol(static_cast<std::size_t>(p.equality_count), spec.constraint_tolerance);
-    const nlopt_result er = nlopt_add_equality_mconstraint(opt.get(), static_cast<unsigned>(p.equality_count), constraint_callback,
-                                                           &equality_state, tol.data());
-    if (er < 0) {
-      r.status = OptimiserStatus::invalid_input;
-      r.message = "NLopt algorithm " + spec.algorithm + " does not take equality constraints";
-      return r;
-    }
+  equality_state.problem = &p;
+  equality_state.opt = opt.get();
+  equality_state.equalities = true;
+  if (p.equality_count > 0 && !add_constraints(p.equality_count, equality_state, true)) {
+    r.status = OptimiserStatus::invalid_input;
+    r.message = "NLopt algorithm " + spec.algorithm + " does not take equality constraints";
+    return r;
   }
   if (!evaluate_start(p, r)) return r;
   std::vector<double> x(p.start.data(), p.start.data() + n);
