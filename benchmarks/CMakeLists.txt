@@ -3,12 +3,12 @@
 find_package(benchmark REQUIRED)
 
 add_executable(tremor_benchmarks response_benchmark.cpp peak_flops.cpp)
-target_link_libraries(tremor_benchmarks PRIVATE tremor_core benchmark::benchmark)
+target_link_libraries(tremor_benchmarks PRIVATE tremor_report tremor_io benchmark::benchmark)
 target_compile_options(tremor_benchmarks PRIVATE -Wall -Wextra -Wpedantic)
 # The default model is found relative to the source tree when no --model is given.
 target_compile_definitions(tremor_benchmarks PRIVATE TREMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Optimiser layer: evaluations per second and the wall time of the default problem's search.
 add_executable(tremor_optimise_benchmarks optimise_benchmark.cpp)
-target_link_libraries(tremor_optimise_benchmarks PRIVATE tremor_core benchmark::benchmark)
+target_link_libraries(tremor_optimise_benchmarks PRIVATE tremor_report tremor_io benchmark::benchmark)
 target_compile_definitions(tremor_optimise_benchmarks PRIVATE TREMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

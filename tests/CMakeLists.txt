@@ -5,7 +5,7 @@ include(Catch)
 
 file(GLOB TREMOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(tremor_tests main.cpp test_support.cpp json_schema_check.cpp ${TREMOR_TEST_SOURCES})
-target_link_libraries(tremor_tests PRIVATE tremor_core Catch2::Catch2 nlohmann_json::nlohmann_json)
+target_link_libraries(tremor_tests PRIVATE tremor_report tremor_io Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_include_directories(tremor_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tremor_tests PRIVATE
   TREMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -22,3 +22,9 @@ foreach(isa avx2 baseline)
   set_tests_properties("response kernels with TREMOR_INSTRUCTION_SET=${isa}" PROPERTIES
                        ENVIRONMENT "TREMOR_INSTRUCTION_SET=${isa}")
 endforeach()
+
+# The installed package is usable: a project outside the tree finds it with
+# find_package(tremor CONFIG REQUIRED), links tremor::response and computes one G(jw).
+add_test(NAME "installed package: find_package(tremor) and tremor::response from a consumer project"
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK=${PROJECT_BINARY_DIR}/consumer-test -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)

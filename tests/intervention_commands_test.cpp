@@ -3,10 +3,12 @@
 // file with its exact message and exit code 2.
 #include "test_support.hpp"
 
-#include "tremor/interventions/sweep.hpp"
+#include "tremor/studies/sweep_study.hpp"
 #include "tremor/io/intervention_problem.hpp"
 #include "tremor/objectives/tremor_objective.hpp"
-#include "tremor/report/intervention_report.hpp"
+#include "tremor/report/evaluation_report.hpp"
+#include "tremor/report/sweep_report.hpp"
+#include "tremor/studies/evaluation_study.hpp"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>

@@ -4,9 +4,11 @@
 // shipped default model, cell by cell, and the committed results/principles56 against a fresh run.
 #include "test_support.hpp"
 
-#include "tremor/interventions/sweep.hpp"
+#include "tremor/studies/sweep_study.hpp"
 #include "tremor/io/intervention_problem.hpp"
-#include "tremor/report/intervention_report.hpp"
+#include "tremor/report/evaluation_report.hpp"
+#include "tremor/report/sweep_report.hpp"
+#include "tremor/studies/evaluation_study.hpp"
 #include "tremor/response/frequency_response.hpp"
 
 #include <catch2/catch.hpp>

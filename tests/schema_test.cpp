@@ -7,7 +7,7 @@
 #include "test_support.hpp"
 
 #include "tremor/io/analysis_problem.hpp"
-#include "tremor/io/input_error.hpp"
+#include "tremor/problem/input_error.hpp"
 #include "tremor/io/intervention_problem.hpp"
 #include "tremor/io/model_io.hpp"
 

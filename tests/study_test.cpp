@@ -1,7 +1,7 @@
 #include "json_schema_check.hpp"
 #include "test_support.hpp"
 
-#include "tremor/analysis/study.hpp"
+#include "tremor/studies/analysis_study.hpp"
 #include "tremor/io/analysis_problem.hpp"
 #include "tremor/io/model_io.hpp"
 #include "tremor/report/analysis_report.hpp"
@@ -141,7 +141,7 @@ TEST_CASE("principles 1-4 hold on the published default model, with the numbers 
   const StudyResult r = run_study(p.model, o);
   REQUIRE(r.principles.size() == 4);
   for (const auto& pr : r.principles) {
-    INFO("principle " << pr.id << ": " << pr.evidence);
+    INFO("principle " << pr.id);
     CHECK(pr.holds);
   }
   // 1: every curve falls across the band (a strong low-pass filter); the resonances lie below it.

@@ -17,6 +17,19 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Runs `interpret`, which turns a command-line value into what the core takes (a name into an
+/// enum, a pulse train checked): a std::invalid_argument it throws is the user's value being
+/// wrong, so it becomes a UsageError (exit 2). Everywhere else invalid_argument is an internal
+/// contract violation (exit 1, "internal error").
+template <class F>
+auto interpret_value(F&& interpret) -> decltype(interpret()) {
+  try {
+    return interpret();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
+
 /// Each command file adds its subcommand and returns the action to run when it is chosen.
 using Action = std::function<int()>;
 struct Command {

@@ -2,6 +2,7 @@
 #include "cli_common.hpp"
 
 #include "tremor/io/model_io.hpp"
+#include "tremor/model/defaults.hpp"
 #include "tremor/report/core_outputs.hpp"
 #include "tremor/response/input_signals.hpp"
 
@@ -40,15 +41,16 @@ Command add_response(CLI::App& app) {
   sub->add_option("--out", o->out, "Output file (default: standard output)");
   return {sub, [o]() {
             check_format(o->format, {"json", "csv"});
-            const Submodel submodel = parse_submodel(o->submodel);
+            const Submodel submodel = interpret_value([&] { return parse_submodel(o->submodel); });
             const LimbModel model = load_model(o->model);
             std::vector<double> freqs = o->freqs;
             if (!o->band.empty()) {
               const auto grid = parse_band(o->band);
               freqs.insert(freqs.end(), grid.begin(), grid.end());
             }
-            if (freqs.empty()) freqs = frequency_grid(4.0, 12.0, 0.5);
-            const FrequencySweep s = sweep(model, freqs, submodel);
+            if (freqs.empty())
+              freqs = frequency_grid(defaults::tremor_band_low_hz, defaults::tremor_band_high_hz, defaults::coarse_band_step_hz);
+            const FrequencySweep s = interpret_value([&] { return sweep(model, freqs, submodel); });
             emit(o->out, o->format == "json" ? response_json(model, s) : response_csv(model, s));
             return 0;
           }};
@@ -118,17 +120,17 @@ Command add_simulate(CLI::App& app) {
   return {sub, [o]() {
             const LimbModel model = load_model(o->model);
             PulseTrain train;
-            train.shape = parse_pulse_shape(o->input);
+            train.shape = interpret_value([&] { return parse_pulse_shape(o->input); });
             train.frequency_hz = o->freq;
             train.width_s = o->width;
             train.amplitude = o->amplitude;
-            train.check();
+            interpret_value([&] { train.check(); });
             const auto steps = static_cast<Eigen::Index>(std::llround(o->duration / o->dt)) + 1;
             const Eigen::VectorXd a = sample(train, o->dt, steps);
             Eigen::MatrixXd activity = Eigen::MatrixXd::Zero(steps, model.muscle_count());
             for (const auto& name : o->muscles) {
               if (name == "all") activity.colwise() = a;
-              else activity.col(model.muscle_index(name)) = a;
+              else activity.col(interpret_value([&] { return model.muscle_index(name); })) = a;
             }
             const Simulation sim = simulate(model, activity, o->dt);
             emit(o->out, simulation_csv(model, sim));

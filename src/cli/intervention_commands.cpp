@@ -1,9 +1,11 @@
 // `tremor evaluate` and `tremor sweep`: an intervention problem file into a results folder.
 #include "cli_common.hpp"
 
-#include "tremor/interventions/sweep.hpp"
 #include "tremor/io/intervention_problem.hpp"
-#include "tremor/report/intervention_report.hpp"
+#include "tremor/report/evaluation_report.hpp"
+#include "tremor/report/sweep_report.hpp"
+#include "tremor/studies/evaluation_study.hpp"
+#include "tremor/studies/sweep_study.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -126,9 +128,9 @@ Command add_sweep(CLI::App& app) {
             ResultsFolder folder(out, o->force);
             say("adding inertia, damping and stiffness at each of " + std::to_string(problem.model.dof_count()) + " DOF" +
                 (problem.sweep.include_hand_mass && problem.model.hand_jacobian ? ", and a hand mass" : ""));
-            SweepResult result;
+            SweepStudy result;
             try {
-              result = run_sweep(problem.model, problem.objective, problem.sweep);
+              result = run_sweep_study(problem);
             } catch (const DesignError& e) {
               refuse(problem.path, "/sweep/scales", "scales whose additions keep the model physical", e);
             }

@@ -1,7 +1,7 @@
 // tremor: tremor propagation in the upper limb and the design of suppression interventions.
 #include "cli_common.hpp"
 
-#include "tremor/io/input_error.hpp"
+#include "tremor/problem/input_error.hpp"
 #include "tremor/model/limb_model.hpp"
 #include "tremor/report/files.hpp"
 #include "tremor/response/frequency_response.hpp"
@@ -60,7 +60,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 int main(int argc, char** argv) {
   using namespace tremor::cli;
   CLI::App app{"tremor: tremor propagation in the upper limb (Corie & Charles 2019 model) and the design of\n"
-               "suppression interventions. Exit codes: 0 success, 1 failed run, 2 bad input.",
+               "suppression interventions. Exit codes: 0 success, 1 failed run or internal error, 2 bad input.",
                "tremor"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("tremor 0.1.0"));
@@ -95,11 +95,13 @@ int main(int argc, char** argv) {
   } catch (const tremor::ModelError& e) {
     std::cerr << "tremor: error: the model is refused: " << e.what() << "\n";
     return 2;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "tremor: error: " << e.what() << "\n";
-    return 2;
   } catch (const tremor::OutputError& e) {
     std::cerr << "tremor: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::logic_error& e) {
+    // A broken contract inside the tool (a size mismatch, a call out of order): not the user's
+    // input, which the io layer and the commands check before the core sees it.
+    std::cerr << "tremor: internal error: " << e.what() << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "tremor: failed: " << e.what() << "\n";

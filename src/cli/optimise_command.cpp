@@ -40,7 +40,6 @@ Command add_optimise(CLI::App& app) {
             if (o->threads > 0) problem.search->threads = o->threads;
             const std::string out = o->out.empty() ? "results/" + problem.name : o->out;
             ResultsFolder folder(out, o->force);
-            const SearchInputs in = search_inputs(problem);
             auto last = std::chrono::steady_clock::now();
             const auto progress_cb = [&](std::size_t done, std::size_t total) {
               if (o->quiet) return;
@@ -54,19 +53,17 @@ Command add_optimise(CLI::App& app) {
                 progress(line);
               }
             };
-            const SearchResult result = search_placements(in, progress_cb);
+            const RankingStudy study = run_ranking_study(problem, progress_cb);
+            const SearchResult& result = study.search;
             RankingReportOptions ro;
             ro.plots = !o->no_plots;
             ro.gnuplot = o->gnuplot;
-            write_ranking_report(problem, result, folder, ro);
+            write_ranking_report(problem, study, folder, ro);
             folder.commit();
             const double seconds = seconds_since(start);
             if (!o->quiet) {
               std::cerr << "\n";
-              const PlacementResult* best = nullptr;
-              for (const auto& p : result.placements)
-                if (!p.harmful) { best = &p; break; }
-              if (best)
+              if (const PlacementResult* best = study.best_placement())
                 std::cerr << "optimise: best " << best->label << ", objective reduced by " << best->reduction_percent << "%\n";
               std::cerr << "optimise: " << result.placements.size() << " placements, " << result.evaluations << " evaluations, wrote "
                         << folder.target().string() << " in " << seconds << " s\n";

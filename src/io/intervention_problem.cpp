@@ -37,7 +37,7 @@ std::vector<double> read_band(const Node& b) {
   const double lo = b.at("low").non_negative_number();
   const double hi = b.at("high").non_negative_number();
   if (hi < lo) b.at("high").fail("a value of at least low (" + num(lo) + ")");
-  const double step = b.find("step") ? b.at("step").positive_number() : 0.5;
+  const double step = b.find("step") ? b.at("step").positive_number() : defaults::problem_band_step_hz;
   return frequency_grid(lo, hi, step);
 }
 
@@ -200,7 +200,11 @@ TremorObjectiveSpec read_objective(const Node& node, const LimbModel& model) {
       if (s.smooth_max_power < 1) p->fail("a power of at least 1");
     }
   }
-  return resolve(s, model);
+  try {
+    return resolve(s, model);
+  } catch (const std::invalid_argument& e) {  // sizes or a hand output that do not fit the model
+    node.fail("an objective that fits the model", e.what());
+  }
 }
 
 ConstraintSpec read_constraints(const Node& node) {
@@ -401,20 +405,8 @@ InterventionProblem load_intervention_problem(const std::string& path) {
     if (auto b = sw->find("band_hz")) p.sweep.frequencies_hz = read_band(*b);
     if (auto h = sw->find("hand_mass")) p.sweep.include_hand_mass = h->boolean();
   }
-  p.report_frequencies_hz = root.find("report_band_hz") ? read_band(root.at("report_band_hz")) : frequency_grid(4.0, 12.0, 0.25);
+  p.report_frequencies_hz = root.find("report_band_hz") ? read_band(root.at("report_band_hz")) : frequency_grid(defaults::tremor_band_low_hz, defaults::tremor_band_high_hz, defaults::report_band_step_hz);
   return p;
-}
-
-SearchInputs search_inputs(const InterventionProblem& p) {
-  if (!p.search) throw std::invalid_argument(p.path + ": no candidates to search");
-  SearchInputs in;
-  if (p.postures.empty()) in.models.push_back(&p.model);
-  for (const auto& posture : p.postures) in.models.push_back(&posture.model);
-  in.worst_case = p.posture_combination == PostureCombination::worst;
-  in.objective = p.objective;
-  in.constraints = p.constraints;
-  in.search = *p.search;
-  return in;
 }
 
 }  // namespace tremor

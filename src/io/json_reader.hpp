@@ -2,7 +2,7 @@
 // InputError with file, JSON pointer, expected and found.
 #pragma once
 
-#include "tremor/io/input_error.hpp"
+#include "tremor/problem/input_error.hpp"
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>

@@ -1,5 +1,6 @@
 #include "tremor/objectives/tremor_objective.hpp"
 
+#include "tremor/model/defaults.hpp"
 #include "tremor/response/frequency_response.hpp"
 
 #include <Eigen/LU>
@@ -64,11 +65,7 @@ TremorObjectiveSpec resolve(const TremorObjectiveSpec& in, const LimbModel& mode
   } else {
     s.output_names = model.dof_names;
     if (s.output_weights.size() == 0) {
-      s.output_weights = Eigen::VectorXd::Zero(model.dof_count());
-      for (const char* d : {"FPS", "WFE", "WRUD"})
-        for (Eigen::Index i = 0; i < model.dof_count(); ++i)
-          if (model.dof_names[static_cast<std::size_t>(i)] == d) s.output_weights(i) = 1.0;
-      if (s.output_weights.sum() == 0) s.output_weights.setOnes();
+      s.output_weights = defaults::distal_dof_weights(model.dof_names);
     }
   }
   if (s.output_weights.size() != static_cast<Eigen::Index>(s.output_names.size()))
@@ -81,6 +78,20 @@ TremorObjectiveSpec resolve(const TremorObjectiveSpec& in, const LimbModel& mode
     throw std::invalid_argument("weighted objective: expected one weight per frequency");
   if (s.smooth_max_power < 1) throw std::invalid_argument("smooth_max power must be at least 1");
   return s;
+}
+
+TremorObjectiveSpec tremor_at_every_dof(const TremorObjectiveSpec& spec, const LimbModel& model) {
+  TremorObjectiveSpec s = spec;
+  s.hand_output = false;
+  s.output_weights = Eigen::VectorXd::Ones(model.dof_count());
+  return resolve(s, model);
+}
+
+TremorObjectiveSpec tremor_at_hand(const TremorObjectiveSpec& spec, const LimbModel& model) {
+  TremorObjectiveSpec s = spec;
+  s.hand_output = true;
+  s.output_weights.resize(0);
+  return resolve(s, model);
 }
 
 namespace {

@@ -1,12 +1,13 @@
 #include "tremor/report/analysis_report.hpp"
 
-#include "json_output.hpp"
+#include "analysis_report_detail.hpp"
+#include "json_writer.hpp"
 
 namespace tremor {
 
 using report_detail::number_json;
 using report_detail::to_json;
-using ojson = nlohmann::ordered_json;
+using ojson = report_detail::Json;
 
 namespace {
 
@@ -51,7 +52,7 @@ std::string analysis_json(const StudyResult& r) {
   j["dofs"] = r.dofs;
   j["muscles"] = r.inputs;
   j["reference_frequency_hz"] = o.reference_frequency_hz;
-  j["band_hz"] = {o.band_low_hz, o.band_high_hz};
+  j["band_hz"] = std::vector<double>{o.band_low_hz, o.band_high_hz};
   ojson analyses = ojson::array();
   for (Analysis a : o.analyses) analyses.push_back(to_string(a));
   j["analyses"] = analyses;
@@ -115,7 +116,7 @@ std::string analysis_json(const StudyResult& r) {
                         {"pulse_shapes", pulses_json(s.pulse_shapes)}};
   }
   ojson pr = ojson::array();
-  for (const auto& p : r.principles) pr.push_back({{"id", p.id}, {"statement", p.statement}, {"holds", p.holds}, {"evidence", p.evidence}});
+  for (const auto& p : report_detail::principle_texts(r)) pr.push_back({{"id", p.id}, {"statement", p.statement}, {"holds", p.holds}, {"evidence", p.evidence}});
   j["principles"] = pr;
   return j.dump(1) + "\n";
 }

@@ -120,11 +120,6 @@ std::string hz(double f) {
   return buf;
 }
 
-std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-  if (from.empty()) return s;
-  for (std::size_t pos = s.find(from); pos != std::string::npos; pos = s.find(from, pos + to.size())) s.replace(pos, from.size(), to);
-  return s;
-}
 
 std::string input_description(const Context& c) {
   const StudyOptions& o = c.r.options;
@@ -251,8 +246,6 @@ std::string at_a_glance(const Context& c) {
 }  // namespace
 
 void write_analysis_report(const StudyResult& result, const ResultsFolder& folder, const AnalysisReportOptions& options) {
-  PlotOptions plot;
-  plot.gnuplot = options.gnuplot;
   std::string gnuplot_text;
   // Fail before writing anything when figures are wanted and gnuplot cannot run.
   if (options.plots) gnuplot_text = gnuplot_version(options.gnuplot);
@@ -264,30 +257,9 @@ void write_analysis_report(const StudyResult& result, const ResultsFolder& folde
   for (auto builder : {time_domain_section, impulse_section, magnitude_section, phasor_section, magnitude_table_section,
                        top_contributors_section, coupling_section, sensitivity_section, principles_section})
     if (auto s = builder(c)) sections.push_back(std::move(*s));
-
-  // Data first: the figures read it.
-  for (const auto& s : sections)
-    for (const auto& d : s.data) folder.write(d.name, d.content);
-
-  // Number the figures in report order, then render them.
-  std::vector<std::pair<std::string, std::string>> figure_tokens;  // {fig:name} -> "Figure N"
-  int number = 0;
-  for (const auto& s : sections)
-    for (const auto& b : s.blocks)
-      if (b.figure) figure_tokens.emplace_back("{fig:" + b.figure->figure.name + "}", "Figure " + std::to_string(++number));
-  auto resolve = [&](std::string text) {
-    for (const auto& [token, name] : figure_tokens) text = replace_all(text, token, name);
-    return text;
-  };
-  std::vector<Figure> figures;
-  for (const auto& s : sections)
-    for (const auto& b : s.blocks)
-      if (b.figure) figures.push_back(b.figure->figure);
-  std::vector<std::string> figure_files;
-  for (const auto& rf : render_figures(figures, folder.staging(), plot, options.plots)) {
-    figure_files.push_back(rf.script);
-    for (const auto& i : rf.images) figure_files.push_back(i);
-  }
+  write_data(folder, sections);
+  const FigureNumbers numbers(sections);
+  const std::vector<std::string> figure_files = render_section_figures(sections, folder, options.gnuplot, options.plots);
 
   std::ostringstream md;
   const StudyOptions& o = result.options;
@@ -304,26 +276,13 @@ void write_analysis_report(const StudyResult& result, const ResultsFolder& folde
   md << "- [Files in this folder](#files-in-this-folder)\n\n";
   md << at_a_glance(c);
 
-  number = 0;
-  for (std::size_t i = 0; i < sections.size(); ++i) {
-    const Section& s = sections[i];
-    md << "<a id=\"" << slug(headings[i]) << "\"></a>\n\n## " << headings[i] << "\n\n";
-    for (const auto& b : s.blocks) {
-      if (b.figure) md << resolve(figure_markdown(*b.figure, ++number, options.plots));
-      else md << resolve(b.markdown) << "\n\n";
-    }
-  }
+  int number = 0;
+  for (std::size_t i = 0; i < sections.size(); ++i)
+    md << "<a id=\"" << slug(headings[i]) << "\"></a>\n\n## " << headings[i] << "\n\n" << blocks_markdown(sections[i], numbers, number, options.plots);
 
   md << "<a id=\"files-in-this-folder\"></a>\n\n## Files in this folder\n\n";
-  md << "- [report.md](report.md): this report\n";
-  md << "- [analysis.json](analysis.json): every number of the study (format tremor-analysis-result/1)\n";
-  for (const auto& s : sections)
-    for (const auto& d : s.data) md << "- [" << d.name << "](" << d.name << "): " << d.description << "\n";
-  std::vector<std::string> figs;
-  for (const auto& f : figure_files) figs.push_back("[" + f + "](" + f + ")");
-  if (!figs.empty()) md << "- Figures and their gnuplot scripts: " << join(figs, ", ") << "\n";
-  md << "\n";
-  if (options.plots) md << "<sub>Figures drawn by " << gnuplot_text << ".</sub>\n";
+  md << files_markdown("analysis.json", "every number of the study (format tremor-analysis-result/1)", sections, figure_files, options.plots,
+                       gnuplot_text);
   folder.write("report.md", md.str());
 }
 

@@ -3,9 +3,10 @@
 // CSV files behind them. Every claim in the prose is computed from the StudyResult.
 #pragma once
 
+#include "report_document.hpp"
 #include "report_text.hpp"
 
-#include "tremor/analysis/study.hpp"
+#include "tremor/studies/analysis_study.hpp"
 #include "tremor/report/plot.hpp"
 
 #include <optional>
@@ -13,29 +14,6 @@
 #include <vector>
 
 namespace tremor::report_detail {
-
-struct DataFile {
-  std::string name;         ///< file name in the results folder
-  std::string content;      ///< CSV text
-  std::string description;  ///< columns and units, one sentence
-};
-
-/// One Markdown chunk, or a figure placed there.
-struct Block {
-  std::string markdown;
-  std::optional<ReportFigure> figure;
-};
-
-struct Section {
-  std::string title;  ///< heading without number
-  std::vector<Block> blocks;
-  std::vector<DataFile> data;
-  void text(const std::string& markdown) { blocks.push_back({markdown, std::nullopt}); }
-  void add_figure(ReportFigure f) { blocks.push_back({"", std::move(f)}); }
-  void add_data(std::string name, std::string content, std::string description) {
-    data.push_back({std::move(name), std::move(content), std::move(description)});
-  }
-};
 
 /// What every section needs to know about the study.
 struct Context {
@@ -62,6 +40,9 @@ struct Context {
   std::vector<std::string> input_names(const std::vector<std::size_t>& indices) const;
 };
 Context make_context(const StudyResult& r);
+
+/// Principles 1-4 in words, from the study's verdicts and the numbers in r.principle_evidence.
+std::vector<PrincipleText> principle_texts(const StudyResult& r);
 
 /// Columns for a grid of `panels` panels about 1.6 times wider than tall overall.
 int grid_columns(std::size_t panels, double aspect = 1.6);

@@ -492,7 +492,7 @@ std::optional<Section> principles_section(const Context& c) {
   s.title = "Principles of tremor propagation";
   std::vector<std::vector<std::string>> rows, md;
   std::size_t held = 0;
-  for (const auto& p : c.r.principles) {
+  for (const auto& p : principle_texts(c.r)) {
     rows.push_back({std::to_string(p.id), p.statement, p.holds ? "yes" : "no", p.evidence});
     md.push_back({std::to_string(p.id), p.statement, p.holds ? "**yes**" : "**no**", p.evidence});
     held += p.holds;

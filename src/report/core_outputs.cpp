@@ -1,14 +1,14 @@
 #include "tremor/report/core_outputs.hpp"
 
 #include "tremor/report/files.hpp"
-#include "json_output.hpp"
+#include "json_writer.hpp"
 
 #include <cmath>
 
 namespace tremor {
 
 using report_detail::to_json;
-using ojson = nlohmann::ordered_json;
+using ojson = report_detail::Json;
 
 std::string response_json(const LimbModel& model, const FrequencySweep& s) {
   const MagnitudePhase mp = magnitude_phase(s);

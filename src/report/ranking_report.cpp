@@ -1,7 +1,7 @@
 #include "tremor/report/ranking_report.hpp"
 
 #include "report_text.hpp"
-#include "json_output.hpp"
+#include "json_writer.hpp"
 #include "tremor/report/plot.hpp"
 #include "tremor/response/frequency_response.hpp"
 
@@ -13,7 +13,7 @@ using report_detail::md_table;
 using report_detail::number_json;
 using report_detail::sig;
 using report_detail::to_json;
-using ojson = nlohmann::ordered_json;
+using ojson = report_detail::Json;
 
 namespace {
 
@@ -49,7 +49,7 @@ std::string ranking_json(const InterventionProblem& problem, const SearchResult&
   ojson postures = ojson::array();
   for (const auto& p : problem.postures) postures.push_back(p.label);
   j["postures"] = postures;
-  j["posture_combination"] = problem.posture_combination == PostureCombination::worst ? "worst" : "mean";
+  j["posture_combination"] = to_string(problem.posture_combination);
   j["objective"] = {{"phases", to_string(problem.objective.phases)},
                     {"aggregation", to_string(problem.objective.aggregation)},
                     {"frequencies_hz", problem.objective.frequencies_hz},
@@ -120,8 +120,9 @@ std::string ranking_csv(const SearchResult& r) {
   return csv_table(header, rows);
 }
 
-void write_ranking_report(const InterventionProblem& problem, const SearchResult& r, const ResultsFolder& folder,
+void write_ranking_report(const InterventionProblem& problem, const RankingStudy& study, const ResultsFolder& folder,
                           const RankingReportOptions& options) {
+  const SearchResult& r = study.search;
   folder.write("ranking.json", ranking_json(problem, r));
   folder.write("ranking.csv", ranking_csv(r));
   PlotOptions po;
@@ -129,17 +130,10 @@ void write_ranking_report(const InterventionProblem& problem, const SearchResult
   if (options.plots) gnuplot_version(options.gnuplot);
 
   // Baseline vs best across the report band, per DOF (the primary model).
-  const PlacementResult* best = nullptr;
-  for (const auto& p : r.placements)
-    if (!p.harmful && usable(p.optimiser.status)) { best = &p; break; }
-  TremorObjectiveSpec per_dof = problem.objective;
-  per_dof.hand_output = false;
-  per_dof.output_weights.resize(0);
-  per_dof = resolve(per_dof, problem.model);
-  const std::vector<double>& band = problem.report_frequencies_hz;
-  const Eigen::MatrixXd base_t = tremor_per_output(problem.model, per_dof, band);
-  Eigen::MatrixXd best_t = base_t;
-  if (best) best_t = tremor_per_output(DesignMap(problem.model, best->design).apply(best->design.values()), per_dof, band);
+  const PlacementResult* best = study.best_placement();
+  const std::vector<double>& band = study.report_frequencies_hz;
+  const Eigen::MatrixXd& base_t = study.baseline_tremor_rad;
+  const Eigen::MatrixXd& best_t = study.best_tremor_rad;
   {
     std::vector<std::string> header{"frequency_hz"};
     for (const auto& d : problem.model.dof_names) header.push_back("baseline_" + d + "_mrad");
@@ -215,7 +209,7 @@ void write_ranking_report(const InterventionProblem& problem, const SearchResult
   md << "## The question\n\n";
   md << "Model `" << problem.model.name << "`";
   if (!problem.postures.empty()) {
-    md << ", robust over " << problem.postures.size() << " postures (" << (problem.posture_combination == PostureCombination::worst ? "worst" : "mean")
+    md << ", robust over " << problem.postures.size() << " postures (" << to_string(problem.posture_combination)
        << " of the objective):";
     for (const auto& p : problem.postures) md << " `" << p.label << "`";
   }

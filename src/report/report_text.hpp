@@ -25,6 +25,15 @@ std::string csv_label(const std::string& label);
 /// Plural helper: "1 curve", "3 curves".
 std::string count_of(std::size_t count, const std::string& singular, const std::string& plural);
 
+/// A principle of the paper checked by a study, in words: the statement and the numbers behind
+/// the verdict (the study supplies the verdict and the numbers, the report the words).
+struct PrincipleText {
+  int id = 0;
+  std::string statement;
+  bool holds = false;
+  std::string evidence;
+};
+
 /// A figure as a report places it: the gnuplot figure, its alt text and its caption.
 struct ReportFigure {
   Figure figure;        ///< figure.name is the file stem (fig_<name>)

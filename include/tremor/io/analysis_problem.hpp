@@ -1,20 +1,13 @@
-// Analysis problem files (format "tremor-analysis-problem/1", documented in README.md): which
-// model, band, reference frequency, input and analyses `tremor analyse` runs.
+// Analysis problem files (format "tremor-analysis-problem/1", documented in README.md), parsed
+// into the problem layer's AnalysisProblem.
 #pragma once
 
-#include "tremor/analysis/study.hpp"
-#include "tremor/io/input_error.hpp"
+#include "tremor/problem/input_error.hpp"
+#include "tremor/problem/analysis_problem.hpp"
 
 #include <string>
 
 namespace tremor {
-
-struct AnalysisProblem {
-  std::string path;        ///< the problem file
-  std::string model_path;  ///< resolved relative to the problem file's folder
-  LimbModel model;
-  StudyOptions options;    ///< options.postures holds the loaded posture models
-};
 
 /// Reads a problem file and every model it names. Throws InputError (file, JSON pointer,
 /// expected, found) for anything malformed, including errors inside the model files.

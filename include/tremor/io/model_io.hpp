@@ -1,7 +1,7 @@
 // Limb-model files (format "tremor-limb-model/1", documented in README.md).
 #pragma once
 
-#include "tremor/io/input_error.hpp"
+#include "tremor/problem/input_error.hpp"
 #include "tremor/model/limb_model.hpp"
 
 #include <string>

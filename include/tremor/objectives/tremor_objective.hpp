@@ -75,6 +75,11 @@ struct ConstraintValues {
 /// Fills output names and default weights for a model; throws std::invalid_argument on size
 /// mismatches or a hand output without a Jacobian.
 TremorObjectiveSpec resolve(const TremorObjectiveSpec& spec, const LimbModel& model);
+/// The objective's input, phases and frequencies, measured at every DOF with weight 1 (what the
+/// reports show per DOF, whatever the objective's own outputs). Resolved.
+TremorObjectiveSpec tremor_at_every_dof(const TremorObjectiveSpec& spec, const LimbModel& model);
+/// The same measured at the hand (x, y, z in mm, weight 1); the model needs a hand Jacobian.
+TremorObjectiveSpec tremor_at_hand(const TremorObjectiveSpec& spec, const LimbModel& model);
 
 /// Tremor per output (rows) at each frequency (columns) of a model, for reports and sweeps.
 Eigen::MatrixXd tremor_per_output(const LimbModel& model, const TremorObjectiveSpec& resolved_spec,

@@ -4,7 +4,6 @@
 // principles 5 and 6 bite.
 #pragma once
 
-#include "tremor/analysis/study.hpp"
 #include "tremor/interventions/intervention.hpp"
 #include "tremor/objectives/tremor_objective.hpp"
 #include "tremor/optimise/optimiser.hpp"

@@ -2,7 +2,7 @@
 // figure, the figures (gnuplot) and report.md.
 #pragma once
 
-#include "tremor/analysis/study.hpp"
+#include "tremor/studies/analysis_study.hpp"
 #include "tremor/report/files.hpp"
 
 #include <string>

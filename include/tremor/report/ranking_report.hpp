@@ -10,9 +10,9 @@
 // give the same file.
 #pragma once
 
-#include "tremor/io/intervention_problem.hpp"
-#include "tremor/optimise/placement_search.hpp"
+#include "tremor/problem/intervention_problem.hpp"
 #include "tremor/report/files.hpp"
+#include "tremor/studies/ranking_study.hpp"
 
 #include <string>
 
@@ -28,7 +28,7 @@ struct RankingReportOptions {
 };
 
 /// Writes ranking.json, ranking.csv, ranking.md, tremor_band.csv, reduction.csv and the figures.
-void write_ranking_report(const InterventionProblem& problem, const SearchResult& result, const ResultsFolder& folder,
+void write_ranking_report(const InterventionProblem& problem, const RankingStudy& study, const ResultsFolder& folder,
                           const RankingReportOptions& options);
 
 }  // namespace tremor

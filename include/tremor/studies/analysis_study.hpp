@@ -4,9 +4,11 @@
 #pragma once
 
 #include "tremor/model/limb_model.hpp"
+#include "tremor/problem/analysis_problem.hpp"
 #include "tremor/response/frequency_response.hpp"
 #include "tremor/response/input_signals.hpp"
 #include "tremor/response/time_domain.hpp"
+#include "tremor/studies/principles.hpp"
 
 #include <Eigen/Core>
 
@@ -16,53 +18,6 @@
 #include <vector>
 
 namespace tremor {
-
-/// The analyses of the study, in report order.
-enum class Analysis { time_domain, impulse, magnitude, phasors, magnitude_table, top_contributors, coupling, sensitivity, principles };
-std::vector<Analysis> all_analyses();
-Analysis parse_analysis(const std::string& name);  ///< throws std::invalid_argument
-std::string to_string(Analysis analysis);
-
-/// A named parameter variant (a posture, or a time-constant or impedance change) for sensitivity.
-struct NamedModel {
-  std::string label;
-  LimbModel model;
-};
-
-struct StudyOptions {
-  std::string name = "study";
-  std::string description;
-  /// Submodel::full: muscle activity in (Corie & Charles 2019, uniform input = 1 a.u. in every
-  /// muscle, i.e. the same fraction of each muscle's peak force); Submodel::impedance: joint
-  /// torque in (Davidson & Charles 2017, 1 N m at each DOF).
-  Submodel input = Submodel::full;
-  double band_low_hz = 4.0, band_high_hz = 12.0, band_step_hz = 0.25;
-  double reference_frequency_hz = 8.0;
-  std::vector<std::string> distal_dofs{"FPS", "WFE", "WRUD"};
-  std::vector<std::string> forearm_muscles{"BRD", "PT", "FCR", "FCU", "ECR", "ECU"};
-  std::vector<Analysis> analyses = all_analyses();
-
-  /// Time-domain progression: this input (muscle or DOF name) driven by `time_domain_train`.
-  std::string time_domain_input = "TRIlong";
-  PulseTrain time_domain_train{PulseShape::triangle, 5.0, 0.110, 1.0, 0.0};
-  double time_domain_duration_s = 3.0;
-  double time_step_s = 1e-3;
-  ImpulseOptions impulse{};
-
-  /// Sensitivity (each list may be empty to skip that part).
-  std::vector<std::pair<double, double>> time_constants_s{{0.015, 0.040}, {0.015, 0.080}, {0.030, 0.040}, {0.030, 0.080}};
-  std::vector<double> impedance_scales{0.5, 2.0};
-  /// Pulse trains for the input-width and input-shape sensitivity run at this frequency, low
-  /// enough that the widest pulse (200 ms) fits in one period.
-  double pulse_frequency_hz = 5.0;
-  std::vector<double> pulse_widths_s{0.050, 0.080, 0.110, 0.140, 0.170, 0.200};
-  std::vector<PulseTrain> pulse_shapes{{PulseShape::triangle, 5.0, 0.110, 1.0, 0.0},
-                                       {PulseShape::rectangle, 5.0, 0.020, 1.0, 0.0},
-                                       {PulseShape::squared_sine, 5.0, 0.110, 1.0, 0.0},
-                                       {PulseShape::double_squared_sine, 5.0, 0.110, 1.0, 0.0}};
-  int harmonics = 10;                ///< harmonics of a pulse train followed to the output
-  std::vector<NamedModel> postures;  ///< extra models for the posture sensitivity
-};
 
 // ---- results, one struct per analysis -----------------------------------------------------
 
@@ -154,11 +109,31 @@ struct Sensitivity {
   std::vector<PulseInputSummary> pulse_shapes;
 };
 
-struct PrincipleCheck {
-  int id = 0;
-  std::string statement;
-  bool holds = false;
-  std::string evidence;  ///< the numbers that decide it, in words
+/// The numbers behind principles 1-4 (thresholds in analysis_study.cpp, next to the checks).
+struct PrincipleEvidence {
+  // 1. Filtering and mixing.
+  double band_low_hz = 0, band_high_hz = 0, reference_hz = 0;
+  double summed_magnitude_ratio = 0;  ///< summed |G| at the band's low end over its high end
+  double indirect_share = 0;          ///< share of the tremor at the reference in DOF without direct torque
+  double torque_tremor_distance = 0;  ///< total-variation distance between torque and tremor distributions
+  // 2. Coupling (a copy of the coupling analysis' fractions and medians, kept here because the
+  // coupling result itself is dropped when that analysis was not asked for).
+  double inertia_dominant_fraction_spread = 0, median_ratio_spread = 0;
+  double inertia_dominant_fraction = 0, median_ratio = 0;
+  double inertia_dominant_fraction_band = 0, median_ratio_band = 0;
+  double damping_stiffness_coupling_median_change = 0;
+  /// Largest |off-diagonal| of G1 at the reference frequency over its largest diagonal entry: 0
+  /// when excitation-contraction is one filter per muscle and so cannot spread tremor.
+  double excitation_offdiagonal_ratio = 0;
+  // 3. Narrow spread.
+  int narrow_inputs = 0, inputs = 0;  ///< inputs whose two largest DOF carry over half of their tremor
+  std::string least_narrow_input;
+  double least_narrow_share = 0, even_share = 0;  ///< its share, and 2/n for an even spread
+  std::vector<std::pair<std::string, long>> wide_inputs;  ///< inputs reaching > 2 DOF at >= half their largest
+  // 4. Proximal to distal.
+  double shoulder_mean = 0, elbow_mean = 0, distal_mean = 0;  ///< mean |G| per DOF group at the reference
+  double distal_dof_share = 0;
+  int all_distal_frequencies = 0, band_frequencies = 0;
 };
 
 struct StudyResult {
@@ -173,7 +148,8 @@ struct StudyResult {
   std::optional<TopContributors> top;
   std::optional<CouplingAnalysis> coupling;
   std::optional<Sensitivity> sensitivity;
-  std::vector<PrincipleCheck> principles;
+  std::vector<PrincipleCheck> principles;  ///< 1-4, when the principles analysis was run
+  PrincipleEvidence principle_evidence;
 };
 
 /// Runs the chosen analyses. `progress`, if given, is called with a short line per analysis.

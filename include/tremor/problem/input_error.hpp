@@ -1,5 +1,6 @@
 // Errors in input files: every one names the file, the JSON pointer, what was expected and what
-// was found. The command line turns them into exit code 2.
+// was found. The command line turns them into exit code 2. Thrown by the io layer while parsing,
+// and by a study that finds a problem unfit for its command (evaluate without interventions).
 #pragma once
 
 #include <stdexcept>

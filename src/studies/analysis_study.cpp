@@ -1,5 +1,6 @@
-#include "tremor/analysis/study.hpp"
+#include "tremor/studies/analysis_study.hpp"
 
+#include "tremor/model/defaults.hpp"
 #include "tremor/response/modes.hpp"
 
 #include <algorithm>
@@ -23,7 +24,6 @@ std::string fixed(double v, int digits = 3) {
   return s.str();
 }
 
-std::string percent(double fraction, int digits = 1) { return fixed(100.0 * fraction, digits) + "%"; }
 
 double median(std::vector<double> v) {
   if (v.empty()) return nan;
@@ -63,34 +63,6 @@ double share_of_rows(const Eigen::MatrixXd& a, const std::vector<Eigen::Index>& 
 }
 
 }  // namespace
-
-std::vector<Analysis> all_analyses() {
-  return {Analysis::time_domain, Analysis::impulse,  Analysis::magnitude,   Analysis::phasors,   Analysis::magnitude_table,
-          Analysis::top_contributors, Analysis::coupling, Analysis::sensitivity, Analysis::principles};
-}
-
-std::string to_string(Analysis a) {
-  switch (a) {
-    case Analysis::time_domain: return "time_domain";
-    case Analysis::impulse: return "impulse";
-    case Analysis::magnitude: return "magnitude";
-    case Analysis::phasors: return "phasors";
-    case Analysis::magnitude_table: return "magnitude_table";
-    case Analysis::top_contributors: return "top_contributors";
-    case Analysis::coupling: return "coupling";
-    case Analysis::sensitivity: return "sensitivity";
-    case Analysis::principles: return "principles";
-  }
-  return "?";
-}
-
-Analysis parse_analysis(const std::string& name) {
-  for (Analysis a : all_analyses())
-    if (to_string(a) == name) return a;
-  std::string list;
-  for (Analysis a : all_analyses()) list += (list.empty() ? "" : ", ") + to_string(a);
-  throw std::invalid_argument("unknown analysis '" + name + "' (expected one of " + list + ")");
-}
 
 LimbModel with_diagonal_inertia(const LimbModel& model) {
   LimbModel m = model;
@@ -180,11 +152,6 @@ PulseInputSummary summarise_pulse(const std::string& label, const LimbModel& mod
   return s;
 }
 
-std::string join(const std::vector<std::string>& v, const std::string& sep = ", ") {
-  std::string out;
-  for (const auto& s : v) out += (out.empty() ? "" : sep) + s;
-  return out;
-}
 
 }  // namespace
 
@@ -404,112 +371,89 @@ StudyResult run_study(const LimbModel& model, const StudyOptions& opt, const std
     say("principles");
     const auto& mag = band_magnitudes();
     const MagnitudeTable& t = *r.table;
-    const std::string in_word = torque ? "torque input" : "muscle";
+    PrincipleEvidence& e = r.principle_evidence;
+    e.band_low_hz = band.front();
+    e.band_high_hz = band.back();
+    e.reference_hz = fref;
 
     // 1. Not transparent: the response filters (changes across the band) and mixes (tremor where
     //    the input exerts no direct torque; the distribution differs from that of the torques).
     {
-      PrincipleCheck c;
-      c.id = 1;
-      c.statement = "The distribution of tremor depends strongly on musculoskeletal dynamics: the system filters and mixes.";
-      const double low = mag.front().sum(), high = mag.back().sum();
-      const double filter_ratio = low / high;
+      e.summed_magnitude_ratio = mag.front().sum() / mag.back().sum();
       Eigen::MatrixXd torque_gain = torque ? Eigen::MatrixXd(Eigen::MatrixXd::Identity(n, n))
                                            : Eigen::MatrixXd((model.moment_arm_m * model.peak_forces_n().asDiagonal()).cwiseAbs());
       double indirect = 0;
       for (Eigen::Index i = 0; i < n; ++i)
         for (Eigen::Index k = 0; k < p; ++k)
           if (torque_gain(i, k) <= 1e-6 * torque_gain.col(k).maxCoeff()) indirect += t.magnitude(i, k);
-      const double indirect_share = indirect / t.magnitude.sum();
+      e.indirect_share = indirect / t.magnitude.sum();
       const Eigen::VectorXd torque_dist = torque_gain.rowwise().sum() / torque_gain.sum();
       const Eigen::VectorXd tremor_dist = t.row_sum / t.row_sum.sum();
-      const double tv = 0.5 * (torque_dist - tremor_dist).cwiseAbs().sum();
-      c.holds = filter_ratio > 2.0 && indirect_share > 0.01 && tv > 0.2;
-      c.evidence = "summed magnitude falls " + fixed(filter_ratio, 2) + "x from " + fixed(band.front(), 1) + " to " +
-                   fixed(band.back(), 1) + " Hz (filtering; threshold 2x); " + percent(indirect_share) +
-                   " of the tremor at " + fixed(fref, 1) + " Hz appears in DOF where the " + in_word +
-                   " exerts no direct torque (mixing; threshold 1%); the distribution of tremor over DOF differs from that of "
-                   "the torques by a total-variation distance of " + fixed(tv, 3) + " (threshold 0.2).";
-      r.principles.push_back(c);
+      e.torque_tremor_distance = 0.5 * (torque_dist - tremor_dist).cwiseAbs().sum();
+      r.principles.push_back({1, e.summed_magnitude_ratio > 2.0 && e.indirect_share > 0.01 && e.torque_tremor_distance > 0.2});
     }
     // 2. Inertial coupling spreads more than geometric; D/K coupling little; excitation none.
     {
       const CouplingAnalysis& cp = *r.coupling;
-      PrincipleCheck c;
-      c.id = 2;
-      c.statement = torque ? "Tremor spreads mainly through inertial coupling; damping and stiffness coupling matter less."
-                           : "Tremor spreads mainly through inertial coupling, secondarily through geometry (moment arms); damping and "
-                             "stiffness coupling matter little, excitation-contraction not at all.";
-      const double g1_offdiag = 0.0;  // G1 is diagonal by construction: it cannot move tremor between muscles
-      c.holds = cp.inertia_dominant_fraction_spread > 0.5 && cp.median_ratio_spread > 1.0 &&
-                cp.damping_stiffness_coupling_median_change < 0.5 && g1_offdiag == 0.0;
-      c.evidence = "in " + percent(cp.inertia_dominant_fraction_spread) + " of the spread pairs (a DOF other than the input's own) at " +
-                   fixed(fref, 1) + " Hz the inertia-only model carries more tremor than the geometry-only model (median ratio " +
-                   fixed(cp.median_ratio_spread, 2) + "; over all pairs " + percent(cp.inertia_dominant_fraction) + ", median " +
-                   fixed(cp.median_ratio, 2) + "; over the band " + percent(cp.inertia_dominant_fraction_band) + ", median " +
-                   fixed(cp.median_ratio_band, 2) + "); diagonalising D and K changes |G| by a median " +
-                   percent(cp.damping_stiffness_coupling_median_change) +
-                   " (threshold 50%); excitation-contraction is diagonal (one filter per muscle), so it cannot spread tremor.";
-      r.principles.push_back(c);
+      e.inertia_dominant_fraction_spread = cp.inertia_dominant_fraction_spread;
+      e.median_ratio_spread = cp.median_ratio_spread;
+      e.inertia_dominant_fraction = cp.inertia_dominant_fraction;
+      e.median_ratio = cp.median_ratio;
+      e.inertia_dominant_fraction_band = cp.inertia_dominant_fraction_band;
+      e.median_ratio_band = cp.median_ratio_band;
+      e.damping_stiffness_coupling_median_change = cp.damping_stiffness_coupling_median_change;
+      // G1 as the response layer computes it: diagonal (one filter per muscle) unless a change to
+      // the excitation model couples the muscles, which would make this check fail.
+      const Eigen::MatrixXd g1 = transfer_matrix(model, fref, Submodel::excitation).cwiseAbs();
+      const double diagonal = g1.diagonal().maxCoeff();
+      e.excitation_offdiagonal_ratio = diagonal > 0 ? (g1 - Eigen::MatrixXd(g1.diagonal().asDiagonal())).maxCoeff() / diagonal : nan;
+      r.principles.push_back({2, cp.inertia_dominant_fraction_spread > 0.5 && cp.median_ratio_spread > 1.0 &&
+                                     cp.damping_stiffness_coupling_median_change < 0.5 && e.excitation_offdiagonal_ratio <= 1e-12});
     }
     // 3. Narrow spread: each input's two largest DOF carry most (over half) of its summed tremor;
     //    spread evenly over n DOF they would carry 2/n.
     {
-      PrincipleCheck c;
-      c.id = 3;
-      c.statement = "Tremor spreads narrowly: each " + in_word +
-                    " drives one or two DOF strongly (its two largest DOF carry over half of its summed tremor).";
-      int narrow = 0;
-      double least_share = 1.0;
-      std::string least_input;
-      std::vector<std::string> wide;
+      e.inputs = static_cast<int>(p);
+      e.least_narrow_share = 1.0;
+      e.even_share = 2.0 / static_cast<double>(n);
       for (Eigen::Index k = 0; k < p; ++k) {
         Eigen::VectorXd col = t.magnitude.col(k);
         const double total = col.sum();
         std::sort(col.data(), col.data() + col.size(), std::greater<double>());
         const double share = col.size() > 1 ? (col(0) + col(1)) / total : 1.0;
-        if (share > 0.5) ++narrow;
-        if (share < least_share) { least_share = share; least_input = r.inputs[static_cast<std::size_t>(k)]; }
+        if (share > 0.5) ++e.narrow_inputs;
+        if (share < e.least_narrow_share) {
+          e.least_narrow_share = share;
+          e.least_narrow_input = r.inputs[static_cast<std::size_t>(k)];
+        }
         const auto strong = (t.magnitude.col(k).array() >= 0.5 * col(0)).count();
-        if (strong > 2) wide.push_back(r.inputs[static_cast<std::size_t>(k)] + " (" + std::to_string(strong) + " DOF)");
+        if (strong > 2) e.wide_inputs.emplace_back(r.inputs[static_cast<std::size_t>(k)], static_cast<long>(strong));
       }
-      c.holds = narrow == p;
-      c.evidence = "at " + fixed(fref, 1) + " Hz the two largest DOF carry over half of the summed tremor for " + std::to_string(narrow) +
-                   " of " + std::to_string(p) + " inputs (least: " + least_input + ", " + percent(least_share) + "; an even spread would give " +
-                   percent(2.0 / static_cast<double>(n)) + "); inputs reaching more than two DOF with at least half of their largest magnitude: " +
-                   (wide.empty() ? std::string("none") : join(wide));
-      r.principles.push_back(c);
+      r.principles.push_back({3, e.narrow_inputs == p});
     }
     // 4. Uniform input: tremor increases proximal to distal; every input's largest DOF is distal.
     {
-      PrincipleCheck c;
-      c.id = 4;
-      c.statement = "With uniform input, tremor increases from proximal to distal, and the largest tremor of every " + in_word +
-                    " lands in a distal DOF (" + join(opt.distal_dofs) + ") throughout the band.";
-      int all_distal_frequencies = 0;
       for (const auto& per_input : r.top->top_dof_per_input) {
         bool all = true;
         for (const auto& d : per_input) all = all && std::find(opt.distal_dofs.begin(), opt.distal_dofs.end(), d) != opt.distal_dofs.end();
-        all_distal_frequencies += all;
+        e.all_distal_frequencies += all;
       }
       // Group means along the chain: shoulder, elbow, forearm and wrist.
-      auto group_mean = [&](std::initializer_list<const char*> names) {
+      auto group_mean = [&](const std::vector<std::string>& names) {
         double s = 0;
         int c2 = 0;
-        for (const char* nm : names)
+        for (const auto& nm : names)
           for (Eigen::Index i = 0; i < n; ++i)
             if (model.dof_names[static_cast<std::size_t>(i)] == nm) { s += t.row_mean(i); ++c2; }
         return c2 ? s / c2 : nan;
       };
-      const double shoulder = group_mean({"SFE", "SAA", "SIER"}), elbow = group_mean({"EFE"}),
-                   distal_mean = group_mean({"FPS", "WFE", "WRUD"});
-      const bool increasing = shoulder < elbow && elbow < distal_mean;
-      c.holds = increasing && all_distal_frequencies == static_cast<int>(band.size());
-      c.evidence = "mean magnitude per DOF at " + fixed(fref, 1) + " Hz: shoulder " + fixed(shoulder * 1e3, 3) + ", elbow " +
-                   fixed(elbow * 1e3, 3) + ", forearm and wrist " + fixed(distal_mean * 1e3, 3) + (torque ? " mrad per N m" : " mrad per a.u.") + "; distal DOF carry " +
-                   percent(t.distal_dof_share) + " of the summed magnitude; at " + std::to_string(all_distal_frequencies) + " of " +
-                   std::to_string(band.size()) + " band frequencies every " + in_word + "'s largest tremor is in a distal DOF.";
-      r.principles.push_back(c);
+      e.shoulder_mean = group_mean({"SFE", "SAA", "SIER"});
+      e.elbow_mean = group_mean({"EFE"});
+      e.distal_mean = group_mean(defaults::distal_dofs());
+      e.distal_dof_share = t.distal_dof_share;
+      e.band_frequencies = static_cast<int>(band.size());
+      const bool increasing = e.shoulder_mean < e.elbow_mean && e.elbow_mean < e.distal_mean;
+      r.principles.push_back({4, increasing && e.all_distal_frequencies == e.band_frequencies});
     }
   }
   if (!wants(Analysis::magnitude)) r.magnitude.reset();

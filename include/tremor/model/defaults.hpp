@@ -1,0 +1,56 @@
+// The defaults that several layers share, each defined once: which DOF count as distal, the
+// physiological tremor band, and the grids that sample it. A layer that needs one of these
+// includes this header instead of writing the number again.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace tremor::defaults {
+
+/// The distal DOF of the upper-limb model (forearm pronation-supination, wrist flexion-extension,
+/// wrist radial-ulnar deviation): where tremor is largest and most disabling (principle 4).
+inline const std::vector<std::string>& distal_dofs() {
+  static const std::vector<std::string> names{"FPS", "WFE", "WRUD"};
+  return names;
+}
+
+/// The forearm muscles of the 15-muscle model (principle 4's share of tremor from the forearm).
+inline const std::vector<std::string>& forearm_muscles() {
+  static const std::vector<std::string> names{"BRD", "PT", "FCR", "FCU", "ECR", "ECU"};
+  return names;
+}
+
+/// Weight 1 on each distal DOF among `dof_names` and 0 elsewhere; all ones if the model has none
+/// of them (a model of another limb: every DOF counts).
+inline Eigen::VectorXd distal_dof_weights(const std::vector<std::string>& dof_names) {
+  const auto n = static_cast<Eigen::Index>(dof_names.size());
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
+  for (const auto& d : distal_dofs())
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (dof_names[static_cast<std::size_t>(i)] == d) w(i) = 1.0;
+  if (w.sum() == 0) w.setOnes();
+  return w;
+}
+
+/// The band of pathological tremor that the paper studies (Hz).
+constexpr double tremor_band_low_hz = 4.0;
+constexpr double tremor_band_high_hz = 12.0;
+/// Step of the band in the analyses and in the reports' spectra: fine enough to show a
+/// resonance's shape (33 points over 4-12 Hz).
+constexpr double report_band_step_hz = 0.25;
+/// Step of the band where every point costs a full set of evaluations (the sweep's 5-D grid of
+/// ratios, and the `response` command's table): 17 points over 4-12 Hz.
+constexpr double coarse_band_step_hz = 0.5;
+/// Step of a band given in a problem file without one.
+constexpr double problem_band_step_hz = 0.5;
+/// Step of the objective's default frequencies (4, 5, ..., 12 Hz): each costs a solve and an
+/// adjoint on every evaluation of the optimiser's hot path.
+constexpr double objective_band_step_hz = 1.0;
+
+/// Reference frequency of the paper's tables and phasors (Hz).
+constexpr double reference_frequency_hz = 8.0;
+
+}  // namespace tremor::defaults

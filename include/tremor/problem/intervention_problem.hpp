@@ -1,0 +1,57 @@
+// What `tremor evaluate`, `sweep` and `optimise` are asked (format "tremor-intervention-problem/1",
+// read by the io layer; documented in README.md and problems/schema/intervention-problem.schema.json):
+// the model and its postures, the objective, the constraints, the interventions to assess, the
+// sweep and the search. Plain values.
+#pragma once
+
+#include "tremor/interventions/intervention.hpp"
+#include "tremor/model/defaults.hpp"
+#include "tremor/model/limb_model.hpp"
+#include "tremor/objectives/tremor_objective.hpp"
+#include "tremor/optimise/placement_search.hpp"
+#include "tremor/optimise/search_spec.hpp"
+#include "tremor/problem/named_model.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tremor {
+
+/// How a robust design combines the objective over the postures.
+enum class PostureCombination { mean, worst };
+std::string to_string(PostureCombination combination);  ///< "mean" or "worst"
+
+/// The sweep behind principles 5 and 6: inertia, damping and stiffness added at each DOF in
+/// amounts proportional to that DOF's own diagonal value (and a hand mass).
+struct SweepSpec {
+  /// Amounts as multiples of the DOF's own diagonal I, D or K (and of reference_mass_kg for the
+  /// hand mass).
+  std::vector<double> scales{0.25, 1.0, 4.0};
+  double reference_mass_kg = 0.5;      ///< hand mass at scale 1 (a weighted utensil)
+  double radius_of_gyration_m = 0.0;   ///< of the hand mass
+  std::vector<double> frequencies_hz;  ///< empty: the tremor band every defaults::coarse_band_step_hz
+  bool include_hand_mass = true;       ///< only where the model has a hand Jacobian
+};
+
+struct InterventionProblem {
+  std::string path, name, description;
+  std::string model_path;
+  LimbModel model;
+  /// Robust designs: the objective over several postures (empty: the model alone).
+  std::vector<NamedModel> postures;
+  PostureCombination posture_combination = PostureCombination::mean;
+  TremorObjectiveSpec objective;
+  ConstraintSpec constraints;
+  Design design;                      ///< "interventions": the design `evaluate` assesses
+  SweepSpec sweep;
+  std::optional<SearchSpec> search;   ///< "candidates" and "search", for `optimise`
+  std::vector<double> report_frequencies_hz;  ///< the band shown in reports
+};
+
+/// What the placement search needs from a problem with candidates: its models (the postures, or
+/// the model alone), objective, constraints and search settings. The models are pointers into
+/// `problem`, which must outlive the result. Throws std::invalid_argument without candidates.
+SearchInputs search_inputs(const InterventionProblem& problem);
+
+}  // namespace tremor

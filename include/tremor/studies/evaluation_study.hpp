@@ -1,0 +1,74 @@
+// The evaluation behind `tremor evaluate`: the problem's interventions (all together, then each
+// alone) against the unmodified model, with every number its reports print.
+//
+// Units: tremor at a DOF in rad, hand tremor in mm, the objective in its own units (rad for DOF
+// outputs, mm for hand outputs), constraint values as ConstraintValues documents them.
+#pragma once
+
+#include "tremor/interventions/intervention.hpp"
+#include "tremor/objectives/tremor_objective.hpp"
+#include "tremor/problem/intervention_problem.hpp"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace tremor {
+
+struct ConstraintCheck {
+  std::string name;
+  double value = 0;  ///< c(x): satisfied when <= 0
+  bool satisfied = true;
+};
+
+struct PostureOutcome {
+  std::string label;
+  double objective_before = 0, objective_after = 0;
+};
+
+/// One design (a subset of the problem's interventions at their values) against the baseline.
+struct DesignAssessment {
+  std::string label;                       ///< "all interventions", or the intervention's label
+  std::vector<std::string> interventions;  ///< labels of the interventions switched on
+  std::vector<DesignVariable> variables;   ///< every variable of the problem's design
+  std::vector<std::string> variable_labels;
+  Eigen::VectorXd x;                        ///< the design vector (zeros for the ones off)
+  double objective = 0;                     ///< J(x)
+  Eigen::VectorXd objective_per_frequency;  ///< J(w) at the objective's frequencies
+  Eigen::MatrixXd tremor;                   ///< dof x report frequency (rad)
+  Eigen::MatrixXd hand_tremor_mm;           ///< 3 x report frequency, or empty
+  std::vector<ConstraintCheck> constraints;
+  bool feasible = true;
+  double added_mass_kg = 0, weakness_n = 0;
+  std::vector<PostureOutcome> postures;     ///< the problem's postures (empty when none)
+  double robust_before = 0, robust_after = 0;  ///< postures combined (mean or worst)
+};
+
+struct EvaluationResult {
+  std::string problem_name, problem_description, problem_path, model_name, model_path;
+  TremorObjectiveSpec objective;  ///< resolved
+  ConstraintSpec constraint_spec;
+  std::vector<std::string> dofs, muscles;
+  std::vector<double> report_frequencies_hz;
+  double baseline_objective = 0;
+  Eigen::VectorXd baseline_objective_per_frequency;
+  Eigen::MatrixXd baseline_tremor;         ///< dof x report frequency (rad)
+  Eigen::MatrixXd baseline_hand_tremor_mm;  ///< 3 x report frequency, or empty
+  std::vector<ConstraintCheck> baseline_constraints;
+  std::vector<DesignAssessment> designs;
+  bool robust = false;
+  PostureCombination combine = PostureCombination::mean;
+};
+
+/// Evaluates the problem's interventions (all together, then each alone when there are several)
+/// against the unmodified model. Throws DesignError when a design cannot be applied or makes the
+/// model unphysical, and std::invalid_argument when the problem has no interventions.
+EvaluationResult evaluate_problem(const InterventionProblem& problem);
+
+/// The objective over postures: their mean or their largest (0 for none).
+double combine(const std::vector<double>& values, PostureCombination how);
+/// 100 (1 - after / before); NaN when before is 0.
+double reduction_percent(double before, double after);
+
+}  // namespace tremor
