@@ -94,22 +94,24 @@ BatchedFlopCount batched_flop_count(const LimbModel& model) {
 // much the hand-laid-out kernel gains) and as an independent check of its result.
 class EigenLuResponse {
  public:
+  // Binds a copy of the model, as ResponseWorkspace does, so that both run under one template.
   explicit EigenLuResponse(const LimbModel& model)
-      : z_(model.dof_count(), model.dof_count()), gains_(model.muscle_count()), lu_(model.dof_count()) {}
+      : model_(model), z_(model.dof_count(), model.dof_count()), gains_(model.muscle_count()), lu_(model.dof_count()) {}
 
-  void full(const LimbModel& model, double omega, Eigen::MatrixXcd& out) {
+  void full(double omega, Eigen::MatrixXcd& out) {
     for (Eigen::Index k = 0; k < gains_.size(); ++k) {
-      const tremor::Muscle& mu = model.muscles[static_cast<std::size_t>(k)];
+      const tremor::Muscle& mu = model_.muscles[static_cast<std::size_t>(k)];
       gains_(k) = mu.peak_force_n / (Complex(1.0, omega * mu.t1_s) * Complex(1.0, omega * mu.t2_s));
     }
-    z_.real() = model.stiffness - omega * omega * model.inertia;
-    z_.imag() = omega * model.damping;
+    z_.real() = model_.stiffness - omega * omega * model_.inertia;
+    z_.imag() = omega * model_.damping;
     lu_.compute(z_);
-    out.noalias() = lu_.solve(model.moment_arm_m.cast<Complex>());
+    out.noalias() = lu_.solve(model_.moment_arm_m.cast<Complex>());
     out *= gains_.asDiagonal();
   }
 
  private:
+  LimbModel model_;
   Eigen::MatrixXcd z_;
   Eigen::VectorXcd gains_;
   Eigen::PartialPivLU<Eigen::MatrixXcd> lu_;
@@ -183,7 +185,7 @@ template <class Evaluator>
 void run_sweep(benchmark::State& state, const LimbModel& model, const std::vector<double>& omegas, double flops) {
   Evaluator evaluator(model);
   time_grid(state, model, omegas.size(), flops, [&](std::vector<Eigen::MatrixXcd>& g) {
-    for (std::size_t f = 0; f < omegas.size(); ++f) evaluator.full(model, omegas[f], g[f]);
+    for (std::size_t f = 0; f < omegas.size(); ++f) evaluator.full(omegas[f], g[f]);
   });
 }
 
@@ -210,7 +212,7 @@ template <class Evaluator>
 std::vector<Eigen::MatrixXcd> evaluate_grid(const LimbModel& model, const std::vector<double>& omegas) {
   Evaluator evaluator(model);
   std::vector<Eigen::MatrixXcd> out(omegas.size());
-  for (std::size_t f = 0; f < omegas.size(); ++f) evaluator.full(model, omegas[f], out[f]);
+  for (std::size_t f = 0; f < omegas.size(); ++f) evaluator.full(omegas[f], out[f]);
   return out;
 }
 

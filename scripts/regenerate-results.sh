@@ -3,7 +3,7 @@
 # moves a number; the tests compare the committed analysis.json and sweep.json with fresh runs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/build.sh >/dev/null
+scripts/build.sh tremor >/dev/null
 t=build/tremor
 for p in corie2019 davidson2017 postures; do $t analyse "problems/$p.json" --out "results/$p" --force --quiet; done
 $t sweep problems/principles56.json --out results/principles56 --force --quiet

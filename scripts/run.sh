@@ -4,6 +4,6 @@
 # muscles) best reduces a 6 Hz tremor on the published default model. Writes results/default/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/build.sh
+scripts/build.sh tremor  # only the command; scripts/test.sh builds the tests
 build/tremor optimise problems/default.json --out results/default --force
 echo "Read results/default/ranking.md"

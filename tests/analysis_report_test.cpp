@@ -288,10 +288,21 @@ TEST_CASE("analyse refuses an existing results folder unless --force", "[report]
   CHECK(entries == 1);
   CHECK_FALSE(staging_left_in(dir));
 
+  // --force replaces only a folder this tool wrote: this one, made by hand, is kept.
+  r = test::run_cli("analyse " + problem + " --out " + out.string() + " --quiet --no-plots --force");
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains(out.string() + " exists and is not a results folder written by tremor"));
+  CHECK(test::read_text((out / "keep.txt").string()) == "previous results\n");
+
+  fs::remove_all(out);
+  r = test::run_cli("analyse " + problem + " --out " + out.string() + " --quiet --no-plots");
+  REQUIRE(r.exit_code == 0);
+  test::write_text((out / "keep.txt").string(), "previous results\n");
   r = test::run_cli("analyse " + problem + " --out " + out.string() + " --quiet --no-plots --force");
   CHECK(r.exit_code == 0);
   CHECK_FALSE(fs::exists(out / "keep.txt"));
   CHECK(fs::exists(out / "report.md"));
+  CHECK_FALSE(staging_left_in(dir));
   fs::remove_all(dir);
 }
 

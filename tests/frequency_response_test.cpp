@@ -6,6 +6,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <memory>
+#include <stdexcept>
+
 using namespace tremor;
 
 TEST_CASE("1-DOF response equals its closed form", "[response]") {
@@ -104,12 +107,75 @@ TEST_CASE("sweep and ResponseWorkspace agree with transfer_matrix; names of each
   ResponseWorkspace ws(m);
   Eigen::MatrixXcd out;
   const double w = angular_frequency(4.0);
-  ws.full(m, w, out);
+  ws.full(w, out);
   const Eigen::MatrixXcd g = transfer_matrix(m, 4.0);
   CHECK(test::max_relative_difference(out, g, 1e-14 * g.cwiseAbs().maxCoeff()) < 1e-13);
   const Eigen::MatrixXcd z = dynamic_stiffness(m, w);
   CHECK((ws.lu().solve(z) - Eigen::MatrixXcd::Identity(2, 2)).cwiseAbs().maxCoeff() < 1e-14);
   CHECK(test::max_relative_difference(ws.last_excitation_gains(), excitation_gains(m, w)) < 1e-15);
+}
+
+TEST_CASE("ResponseWorkspace holds its own copy of the model; bind() lays out another of any size", "[response]") {
+  const LimbModel arm = load_model(test::source_path("problems/models/corie2019_default.json"));
+  const double w = angular_frequency(6.0);
+  Eigen::MatrixXcd out;
+  // The model may change or go away after construction: the workspace answers for the numbers it
+  // was given (the first evaluation of a fresh workspace takes the same path as transfer_matrix).
+  auto temporary = std::make_unique<LimbModel>(arm);
+  ResponseWorkspace ws(*temporary);
+  temporary->stiffness *= 2.0;
+  temporary.reset();
+  ws.full(w, out);
+  CHECK(out == transfer_matrix(arm, 6.0));
+
+  // bind(): a modified model of the same size, then a smaller one, then the first again.
+  LimbModel stiffer = arm;
+  stiffer.stiffness *= 1.5;
+  stiffer.muscles[3].peak_force_n = 0.0;
+  ws.bind(stiffer);
+  CHECK_THROWS_AS(ws.solve(Eigen::MatrixXcd::Identity(7, 7), out), std::logic_error);
+  ws.full(w, out);
+  CHECK(out == transfer_matrix(stiffer, 6.0));
+  CHECK(out.col(3).isZero(0.0));
+  CHECK(test::max_relative_difference(ws.last_excitation_gains(), excitation_gains(stiffer, w)) < 1e-15);
+  const LimbModel small = test::two_dof_model();
+  ws.bind(small);
+  for (Submodel s : {Submodel::full, Submodel::force, Submodel::impedance}) {
+    INFO(to_string(s));
+    ws.bind(small);
+    if (s == Submodel::full) ws.full(w, out);
+    if (s == Submodel::force) ws.force(w, out);
+    if (s == Submodel::impedance) ws.impedance(w, out);
+    CHECK(out == transfer_matrix(small, 6.0, s));
+  }
+  const Eigen::MatrixXcd z = dynamic_stiffness(small, w);
+  CHECK((ws.lu().solve(z) - Eigen::MatrixXcd::Identity(2, 2)).cwiseAbs().maxCoeff() < 1e-14);
+  Eigen::MatrixXcd x;
+  ws.solve(z, x);
+  CHECK((x - Eigen::MatrixXcd::Identity(2, 2)).cwiseAbs().maxCoeff() < 1e-14);
+  ws.bind(arm);
+  ws.full(w, out);
+  CHECK(out == transfer_matrix(arm, 6.0));
+
+  // Copies are independent; a moved-from workspace can be bound again.
+  ResponseWorkspace copy = ws;
+  copy.bind(small);
+  copy.impedance(w, out);
+  CHECK(out.rows() == 2);
+  ResponseWorkspace moved = std::move(ws);
+  moved.full(w, out);  // the second evaluation tries the last pivot order: rounding may differ
+  const Eigen::MatrixXcd g = transfer_matrix(arm, 6.0);
+  CHECK(test::max_relative_difference(out, g, 1e-14 * g.cwiseAbs().maxCoeff()) < 1e-13);
+  ws.bind(small);
+  ws.force(w, out);
+  CHECK(out == transfer_matrix(small, 6.0, Submodel::force));
+
+  // G1 = C h, and h is defined where C = 0.
+  const Eigen::VectorXcd h = activation_dynamics(stiffer, w);
+  CHECK(test::max_relative_difference(Eigen::VectorXcd(stiffer.peak_forces_n().cast<Complex>().cwiseProduct(h)),
+                                      excitation_gains(stiffer, w), 1e-300) < 4e-15);
+  const Complex g1 = excitation_gains(arm, w)(3);
+  CHECK(std::abs(arm.muscles[3].peak_force_n * h(3) - g1) < 4e-15 * std::abs(g1));
 }
 
 TEST_CASE("unwrapped phase of the 1-DOF model follows its continuous closed form to -360 degrees", "[response]") {

@@ -151,6 +151,14 @@ TEST_CASE("evaluate: a results folder is refused when it exists, replaced with -
   CHECK(refused.exit_code == 1);
   CHECK(refused.err == "tremor: error: " + out + " exists; choose another --out or pass --force to replace it\n");
   CHECK(fs::exists(out + "/old.txt"));
+  // A folder the tool did not write is not replaced, even with --force.
+  const test::CliResult foreign = test::run_cli("evaluate " + problem + " --out " + quoted(out) + " --force --quiet");
+  CHECK(foreign.exit_code == 1);
+  CHECK_THAT(foreign.err, Catch::Contains(out + " exists and is not a results folder written by tremor"));
+  CHECK(fs::exists(out + "/old.txt"));
+  fs::remove_all(out);
+  REQUIRE(test::run_cli("evaluate " + problem + " --out " + quoted(out) + " --quiet --no-plots").exit_code == 0);
+  test::write_text(out + "/old.txt", "old");
   const test::CliResult forced = test::run_cli("evaluate " + problem + " --out " + quoted(out) + " --force");
   INFO(forced.err);
   REQUIRE(forced.exit_code == 0);

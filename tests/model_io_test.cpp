@@ -92,8 +92,9 @@ TEST_CASE("parse_model reads every field, with file-wide and per-muscle time con
   CHECK(d.muscles[0].t1_s == 0.030);
   CHECK(d.muscles[0].t2_s == 0.040);
   CHECK(d.muscles[1].t1_s == 0.015);
-  // null counts as absent for optional keys.
-  CHECK(parse_model(with("/posture_rad", nullptr), "m.json").posture_rad.size() == 0);
+  // null is not "absent": an optional key holding null is refused at its pointer.
+  CHECK_THROWS_WITH(parse_model(with("/posture_rad", nullptr), "m.json"),
+                    "m.json: /posture_rad: expected a value (leave the key out for the default), found null");
 
   const LimbModel p = parse_model(with("/posture_rad", {0.1, -0.2}), "m.json");
   CHECK(p.posture_rad == Eigen::Vector2d(0.1, -0.2));
@@ -253,10 +254,25 @@ TEST_CASE("model files: JSON has no NaN or infinity, and overflowing numbers are
     const std::string msg = refusal(text);
     CHECK(msg.rfind("m.json: (document): expected valid JSON, found a syntax error at line 1, column ", 0) == 0);
   }
-  // 1e400 overflows a double: nlohmann reports it as out_of_range, which must still be an InputError.
+  // 1e400 overflows a double: nlohmann reports it as out_of_range, which must still be an InputError,
+  // at the pointer of the number (the element I[1][1] replaced above).
   const std::string overflow = doc.substr(0, at) + "1e400" + doc.substr(at + 5);
   CHECK(refusal(overflow) ==
-        "m.json: (document): expected valid JSON, found a number that overflows a double (number overflow parsing '1e400')");
+        "m.json: /inertia_kg_m2/1/1: expected a number within the range of double (about 1.8e308), found a number that "
+        "overflows a double (number overflow parsing '1e400')");
+  // The same at the first element of an array and as an object's value.
+  CHECK_THAT(refusal(R"({"a": [1e400]})"), Catch::StartsWith("m.json: /a/0: expected a number within the range of double"));
+  CHECK_THAT(refusal(R"({"a": {"b": 1, "c": -1e999}})"), Catch::StartsWith("m.json: /a/c: expected a number within the range"));
+}
+
+TEST_CASE("JSON inputs: a duplicate key and too deep a nesting are refused at their pointer", "[io]") {
+  const auto refusal_of = refusal;
+  CHECK(refusal_of(R"({"format": "tremor-limb-model/1", "t1_s": 0.03, "t1_s": 0.02})") ==
+        "m.json: /t1_s: expected each key once in an object, found the key 't1_s' again");
+  CHECK(refusal_of(R"({"muscles": [{"name": "A"}, {"name": "B", "name": "C"}]})") ==
+        "m.json: /muscles/1/name: expected each key once in an object, found the key 'name' again");
+  const std::string deep = std::string(100, '[') + std::string(100, ']');
+  CHECK_THAT(refusal_of(deep), Catch::EndsWith("expected at most 64 levels of nesting, found deeper nesting"));
 }
 
 TEST_CASE("model files: malformed JSON is located by line and column", "[io]") {

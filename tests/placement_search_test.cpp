@@ -311,3 +311,28 @@ TEST_CASE("the ranking does not depend on the thread count and is reproducible",
     CHECK(one.placements[i].objective == two.placements[i].objective);
   }
 }
+
+TEST_CASE("Ipopt on many placements at once: 2 and 4 threads, repeated, give the 1-thread ranking", "[search][ipopt][threads]") {
+  // The default problem's 21 placements, every one solved by Ipopt. Before the solves were
+  // serialised, two threads running Ipopt's sequential MUMPS at once crashed or aborted within a
+  // few placements.
+  const InterventionProblem p = load_intervention_problem(test::source_path("problems/default.json"));
+  SearchInputs in = search_inputs(p);
+  in.search.optimiser.library = "ipopt";
+  in.search.optimiser.max_evaluations = 100;
+  in.search.threads = 1;
+  const SearchResult one = search_placements(in);
+  REQUIRE(one.placements.size() > 4);
+  for (int threads : {2, 4})
+    for (int repeat = 0; repeat < 2; ++repeat) {
+      in.search.threads = threads;
+      const SearchResult many = search_placements(in);
+      INFO(threads << " threads, repeat " << repeat);
+      REQUIRE(many.placements.size() == one.placements.size());
+      for (std::size_t i = 0; i < one.placements.size(); ++i) {
+        CHECK(many.placements[i].label == one.placements[i].label);
+        CHECK(many.placements[i].objective == one.placements[i].objective);
+        CHECK(many.placements[i].optimiser.status == one.placements[i].optimiser.status);
+      }
+    }
+}

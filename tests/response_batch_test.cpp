@@ -98,7 +98,7 @@ TEST_CASE("ResponseBatch and ResponseWorkspace agree point by point; short and e
     REQUIRE(got.size() == count);
     Eigen::MatrixXcd one;
     for (std::size_t f = 0; f < count; ++f) {
-      ws.full(m, omegas[f], one);
+      ws.full(omegas[f], one);
       INFO(count << " points, point " << f);
       CHECK(got[f].rows() == 7);
       CHECK(got[f].cols() == 15);

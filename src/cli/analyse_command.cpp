@@ -23,7 +23,8 @@ Command add_analyse(CLI::App& app) {
             const auto start = std::chrono::steady_clock::now();
             const AnalysisProblem problem = load_analysis_problem(o->problem);
             const std::string out = o->out.empty() ? "results/" + problem.options.name : o->out;
-            ResultsFolder folder(out, o->force);
+            const std::vector<std::string> inputs = files_read(problem);
+            ResultsFolder folder(out, o->force, {inputs.begin(), inputs.end()});
             auto say = [&](const std::string& line) {
               if (!o->quiet) progress("analyse: " + line);
             };

@@ -57,7 +57,8 @@ Command add_evaluate(CLI::App& app) {
             say("reading " + o->problem);
             const InterventionProblem problem = load_intervention_problem(o->problem);
             const std::string out = o->out.empty() ? "results/" + problem.name : o->out;
-            ResultsFolder folder(out, o->force);
+            const std::vector<std::string> inputs = files_read(problem);
+            ResultsFolder folder(out, o->force, {inputs.begin(), inputs.end()});
             say("evaluating " + std::to_string(problem.design.interventions.size()) + " intervention(s) on " + problem.model.name);
             EvaluationResult result;
             try {
@@ -125,7 +126,8 @@ Command add_sweep(CLI::App& app) {
             if (!band.empty()) problem.sweep.frequencies_hz = band;
             if (o->no_hand_mass) problem.sweep.include_hand_mass = false;
             const std::string out = o->out.empty() ? "results/" + problem.name : o->out;
-            ResultsFolder folder(out, o->force);
+            const std::vector<std::string> inputs = files_read(problem);
+            ResultsFolder folder(out, o->force, {inputs.begin(), inputs.end()});
             say("adding inertia, damping and stiffness at each of " + std::to_string(problem.model.dof_count()) + " DOF" +
                 (problem.sweep.include_hand_mass && problem.model.hand_jacobian ? ", and a hand mass" : ""));
             SweepStudy result;

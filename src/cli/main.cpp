@@ -2,10 +2,12 @@
 #include "cli_common.hpp"
 
 #include "tremor/problem/input_error.hpp"
+#include "tremor/model/defaults.hpp"
 #include "tremor/model/limb_model.hpp"
 #include "tremor/report/files.hpp"
 #include "tremor/response/frequency_response.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -21,6 +23,10 @@ std::vector<double> parse_band(const std::string& text) {
   std::istringstream in(text);
   if (!(in >> lo >> c1 >> hi >> c2 >> step) || c1 != ':' || c2 != ':' || !in.eof())
     throw UsageError("--band: expected LO:HI:STEP in Hz (for example 4:12:0.5), found '" + text + "'");
+  const double points = tremor::defaults::grid_point_count(lo, hi, step);
+  if (step > 0 && !(points <= tremor::defaults::max_grid_points))
+    throw UsageError("--band: expected at most 100000 frequencies, found " + std::to_string(static_cast<long long>(std::min(points, 9e18))) +
+                     " in '" + text + "'");
   try {
     return frequency_grid(lo, hi, step);
   } catch (const std::invalid_argument& e) {

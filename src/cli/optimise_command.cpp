@@ -39,7 +39,8 @@ Command add_optimise(CLI::App& app) {
             if (!o->algorithm.empty()) problem.search->optimiser.algorithm = o->algorithm;
             if (o->threads > 0) problem.search->threads = o->threads;
             const std::string out = o->out.empty() ? "results/" + problem.name : o->out;
-            ResultsFolder folder(out, o->force);
+            const std::vector<std::string> inputs = files_read(problem);
+            ResultsFolder folder(out, o->force, {inputs.begin(), inputs.end()});
             auto last = std::chrono::steady_clock::now();
             const auto progress_cb = [&](std::size_t done, std::size_t total) {
               if (o->quiet) return;

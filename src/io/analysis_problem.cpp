@@ -3,6 +3,7 @@
 #include "json_reader.hpp"
 #include "tremor/io/model_io.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 namespace tremor {
@@ -41,6 +42,136 @@ PulseTrain read_train(const Node& node, double default_frequency) {
   return t;
 }
 
+/// "input": muscle activity (the full model) or joint torque (the impedance submodel).
+Submodel read_input_kind(const Node& node) {
+  const std::string s = node.string();
+  if (s == "muscle") return Submodel::full;
+  if (s == "torque") return Submodel::impedance;
+  node.fail("\"muscle\" (activity in each muscle) or \"torque\" (torque at each DOF)");
+}
+
+void read_band(const Node& b, StudyOptions& o) {
+  b.allow_only({"low", "high", "step"});
+  o.band_low_hz = b.at("low").non_negative_number();
+  o.band_high_hz = b.at("high").positive_number();
+  if (auto s = b.find("step")) o.band_step_hz = s->positive_number();
+  if (o.band_high_hz < o.band_low_hz) b.at("high").fail("a value at least low (" + std::to_string(o.band_low_hz) + ")");
+  const double points = defaults::grid_point_count(o.band_low_hz, o.band_high_hz, o.band_step_hz);
+  if (!(points <= defaults::max_grid_points))
+    b.fail("a band of at most 100000 frequencies", "a band of " + std::to_string(static_cast<long long>(std::min(points, 9e18))) +
+                                                         " frequencies");
+}
+
+std::vector<Analysis> read_analyses(const Node& a) {
+  std::vector<Analysis> out;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Node item = a.at(i);
+    try {
+      out.push_back(parse_analysis(item.string()));
+    } catch (const std::invalid_argument&) {
+      std::string list;
+      for (Analysis x : all_analyses()) list += (list.empty() ? "" : ", ") + to_string(x);
+      item.fail("one of " + list);
+    }
+  }
+  return out;
+}
+
+/// A list of names, each one of `allowed` (`what` names them in the error: "DOF name").
+std::vector<std::string> read_names(const Node& node, const std::vector<std::string>& allowed, const char* what) {
+  std::vector<std::string> names = node.string_list();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (std::find(allowed.begin(), allowed.end(), names[i]) == allowed.end())
+      node.at(i).fail(std::string("a ") + what + " of the model", "'" + names[i] + "'");
+  return names;
+}
+
+/// "time_domain": the driven input (a muscle, or a DOF for torque input), its pulse train (the
+/// train's keys sit in the same object) and the run's length and step.
+void read_time_domain(const Node& td, const LimbModel& model, StudyOptions& o) {
+  td.allow_only({"input", "shape", "frequency_hz", "width_s", "amplitude", "duration_s", "dt_s"});
+  if (auto in = td.find("input")) {
+    o.time_domain_input = in->string();
+    const auto names = o.input == Submodel::impedance ? model.dof_names : model.muscle_names();
+    if (std::find(names.begin(), names.end(), o.time_domain_input) == names.end())
+      in->fail(o.input == Submodel::impedance ? "a DOF name of the model" : "a muscle name of the model", "'" + o.time_domain_input + "'");
+  }
+  nlohmann::json train = nlohmann::json::object();
+  for (const char* k : {"shape", "frequency_hz", "width_s", "amplitude"})
+    if (td.json().contains(k)) train[k] = td.json()[k];
+  o.time_domain_train = read_train(Node(train, td.file(), td.pointer()), 5.0);
+  if (auto d = td.find("duration_s")) o.time_domain_duration_s = d->positive_number();
+  if (auto dt = td.find("dt_s")) o.time_step_s = dt->positive_number();
+}
+
+void read_impulse(const Node& im, ImpulseOptions& impulse) {
+  im.allow_only({"dt_s", "duration_s"});
+  if (auto dt = im.find("dt_s")) impulse.dt_s = dt->positive_number();
+  if (auto d = im.find("duration_s")) impulse.duration_s = d->non_negative_number();
+}
+
+/// "sensitivity/postures": models with the same DOF and muscles as the problem's model.
+std::vector<NamedModel> read_sensitivity_postures(const Node& pos, AnalysisProblem& p) {
+  std::vector<NamedModel> out;
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    const Node item = pos.at(i);
+    item.allow_only({"label", "model"});
+    NamedModel nm;
+    nm.label = item.at("label").string();
+    const std::string mp = resolve(p.path, item.at("model").string());
+    nm.model = load_model(mp);
+    p.input_files.push_back(mp);
+    if (nm.model.dof_names != p.model.dof_names || nm.model.muscle_names() != p.model.muscle_names())
+      item.at("model").fail("a model with the same DOF and muscles as " + p.model_path, "other names in " + nm.model.name);
+    out.push_back(std::move(nm));
+  }
+  return out;
+}
+
+/// "sensitivity/pulse_widths_s" and "pulse_shapes", after "pulse_frequency_hz": every width must
+/// fit in one period, and the shapes without their own frequency take that one.
+void read_pulse_inputs(const Node& s, StudyOptions& o) {
+  if (auto pw = s.find("pulse_widths_s")) {
+    o.pulse_widths_s.clear();
+    for (std::size_t i = 0; i < pw->size(); ++i) {
+      const double w = pw->at(i).positive_number();
+      if (w > 1.0 / o.pulse_frequency_hz) pw->at(i).fail("a width within one period (" + std::to_string(1.0 / o.pulse_frequency_hz) + " s)");
+      o.pulse_widths_s.push_back(w);
+    }
+  }
+  if (auto ps = s.find("pulse_shapes")) {
+    o.pulse_shapes.clear();
+    for (std::size_t i = 0; i < ps->size(); ++i) o.pulse_shapes.push_back(read_train(ps->at(i), o.pulse_frequency_hz));
+  } else {
+    for (auto& t : o.pulse_shapes) t.frequency_hz = o.pulse_frequency_hz;
+  }
+}
+
+void read_sensitivity(const Node& s, AnalysisProblem& p) {
+  StudyOptions& o = p.options;
+  s.allow_only({"time_constants_ms", "impedance_scales", "pulse_frequency_hz", "pulse_widths_s", "pulse_shapes", "harmonics", "postures"});
+  if (auto tc = s.find("time_constants_ms")) {
+    o.time_constants_s.clear();
+    for (std::size_t i = 0; i < tc->size(); ++i) {
+      const Eigen::VectorXd pair = tc->at(i).vector(2);
+      if (!(pair(0) > 0 && pair(1) > 0)) tc->at(i).fail("two positive time constants [t1, t2] in ms");
+      o.time_constants_s.emplace_back(pair(0) / 1000.0, pair(1) / 1000.0);
+    }
+  }
+  if (auto sc = s.find("impedance_scales")) {
+    o.impedance_scales.clear();
+    for (std::size_t i = 0; i < sc->size(); ++i) o.impedance_scales.push_back(sc->at(i).positive_number());
+  }
+  if (auto pf = s.find("pulse_frequency_hz")) o.pulse_frequency_hz = pf->positive_number();
+  read_pulse_inputs(s, o);
+  if (auto h = s.find("harmonics")) {
+    const long v = h->integer();
+    if (v < 1 || v > 100) h->fail("an integer from 1 to 100");
+    o.harmonics = static_cast<int>(v);
+  }
+  if (auto pos = s.find("postures")) o.postures = read_sensitivity_postures(*pos, p);
+}
+
 }  // namespace
 
 AnalysisProblem load_analysis_problem(const std::string& path) {
@@ -58,110 +189,17 @@ AnalysisProblem load_analysis_problem(const std::string& path) {
   if (auto d = root.find("description")) o.description = d->string();
   p.model_path = resolve(path, root.at("model").string());
   p.model = load_model(p.model_path);
-  if (auto in = root.find("input")) {
-    const std::string s = in->string();
-    if (s == "muscle") o.input = Submodel::full;
-    else if (s == "torque") o.input = Submodel::impedance;
-    else in->fail("\"muscle\" (activity in each muscle) or \"torque\" (torque at each DOF)");
-  }
+  p.input_files = {p.path, p.model_path};
+  if (auto in = root.find("input")) o.input = read_input_kind(*in);
   if (o.input == Submodel::impedance) o.time_domain_input = p.model.dof_names.back();
-  if (auto b = root.find("band_hz")) {
-    b->allow_only({"low", "high", "step"});
-    o.band_low_hz = b->at("low").non_negative_number();
-    o.band_high_hz = b->at("high").positive_number();
-    if (auto s = b->find("step")) o.band_step_hz = s->positive_number();
-    if (o.band_high_hz < o.band_low_hz) b->at("high").fail("a value at least low (" + std::to_string(o.band_low_hz) + ")");
-  }
+  if (auto b = root.find("band_hz")) read_band(*b, o);
   if (auto f = root.find("reference_frequency_hz")) o.reference_frequency_hz = f->positive_number();
-  if (auto a = root.find("analyses")) {
-    o.analyses.clear();
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      const Node item = a->at(i);
-      try {
-        o.analyses.push_back(parse_analysis(item.string()));
-      } catch (const std::invalid_argument&) {
-        std::string list;
-        for (Analysis x : all_analyses()) list += (list.empty() ? "" : ", ") + to_string(x);
-        item.fail("one of " + list);
-      }
-    }
-  }
-  auto check_names = [&](const Node& node, const std::vector<std::string>& allowed, const char* what) {
-    std::vector<std::string> names = node.string_list();
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (std::find(allowed.begin(), allowed.end(), names[i]) == allowed.end())
-        node.at(i).fail(std::string("a ") + what + " of the model", "'" + names[i] + "'");
-    return names;
-  };
-  if (auto d = root.find("distal_dofs")) o.distal_dofs = check_names(*d, p.model.dof_names, "DOF name");
-  if (auto f = root.find("forearm_muscles")) o.forearm_muscles = check_names(*f, p.model.muscle_names(), "muscle name");
-  if (auto td = root.find("time_domain")) {
-    td->allow_only({"input", "shape", "frequency_hz", "width_s", "amplitude", "duration_s", "dt_s"});
-    if (auto in = td->find("input")) {
-      o.time_domain_input = in->string();
-      const auto names = o.input == Submodel::impedance ? p.model.dof_names : p.model.muscle_names();
-      if (std::find(names.begin(), names.end(), o.time_domain_input) == names.end())
-        in->fail(o.input == Submodel::impedance ? "a DOF name of the model" : "a muscle name of the model", "'" + o.time_domain_input + "'");
-    }
-    nlohmann::json train = nlohmann::json::object();
-    for (const char* k : {"shape", "frequency_hz", "width_s", "amplitude"})
-      if (td->json().contains(k)) train[k] = td->json()[k];
-    o.time_domain_train = read_train(Node(train, path, td->pointer()), 5.0);
-    if (auto d = td->find("duration_s")) o.time_domain_duration_s = d->positive_number();
-    if (auto dt = td->find("dt_s")) o.time_step_s = dt->positive_number();
-  }
-  if (auto im = root.find("impulse")) {
-    im->allow_only({"dt_s", "duration_s"});
-    if (auto dt = im->find("dt_s")) o.impulse.dt_s = dt->positive_number();
-    if (auto d = im->find("duration_s")) o.impulse.duration_s = d->non_negative_number();
-  }
-  if (auto s = root.find("sensitivity")) {
-    s->allow_only({"time_constants_ms", "impedance_scales", "pulse_frequency_hz", "pulse_widths_s", "pulse_shapes", "harmonics", "postures"});
-    if (auto tc = s->find("time_constants_ms")) {
-      o.time_constants_s.clear();
-      for (std::size_t i = 0; i < tc->size(); ++i) {
-        const Eigen::VectorXd pair = tc->at(i).vector(2);
-        if (!(pair(0) > 0 && pair(1) > 0)) tc->at(i).fail("two positive time constants [t1, t2] in ms");
-        o.time_constants_s.emplace_back(pair(0) / 1000.0, pair(1) / 1000.0);
-      }
-    }
-    if (auto sc = s->find("impedance_scales")) {
-      o.impedance_scales.clear();
-      for (std::size_t i = 0; i < sc->size(); ++i) o.impedance_scales.push_back(sc->at(i).positive_number());
-    }
-    if (auto pf = s->find("pulse_frequency_hz")) o.pulse_frequency_hz = pf->positive_number();
-    if (auto pw = s->find("pulse_widths_s")) {
-      o.pulse_widths_s.clear();
-      for (std::size_t i = 0; i < pw->size(); ++i) {
-        const double w = pw->at(i).positive_number();
-        if (w > 1.0 / o.pulse_frequency_hz) pw->at(i).fail("a width within one period (" + std::to_string(1.0 / o.pulse_frequency_hz) + " s)");
-        o.pulse_widths_s.push_back(w);
-      }
-    }
-    if (auto ps = s->find("pulse_shapes")) {
-      o.pulse_shapes.clear();
-      for (std::size_t i = 0; i < ps->size(); ++i) o.pulse_shapes.push_back(read_train(ps->at(i), o.pulse_frequency_hz));
-    } else {
-      for (auto& t : o.pulse_shapes) t.frequency_hz = o.pulse_frequency_hz;
-    }
-    if (auto h = s->find("harmonics")) {
-      const long v = h->integer();
-      if (v < 1 || v > 100) h->fail("an integer from 1 to 100");
-      o.harmonics = static_cast<int>(v);
-    }
-    if (auto pos = s->find("postures")) {
-      for (std::size_t i = 0; i < pos->size(); ++i) {
-        const Node item = pos->at(i);
-        item.allow_only({"label", "model"});
-        NamedModel nm;
-        nm.label = item.at("label").string();
-        nm.model = load_model(resolve(path, item.at("model").string()));
-        if (nm.model.dof_names != p.model.dof_names || nm.model.muscle_names() != p.model.muscle_names())
-          item.at("model").fail("a model with the same DOF and muscles as " + p.model_path, "other names in " + nm.model.name);
-        o.postures.push_back(std::move(nm));
-      }
-    }
-  }
+  if (auto a = root.find("analyses")) o.analyses = read_analyses(*a);
+  if (auto d = root.find("distal_dofs")) o.distal_dofs = read_names(*d, p.model.dof_names, "DOF name");
+  if (auto f = root.find("forearm_muscles")) o.forearm_muscles = read_names(*f, p.model.muscle_names(), "muscle name");
+  if (auto td = root.find("time_domain")) read_time_domain(*td, p.model, o);
+  if (auto im = root.find("impulse")) read_impulse(*im, o.impulse);
+  if (auto s = root.find("sensitivity")) read_sensitivity(*s, p);
   return p;
 }
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 namespace tremor {
@@ -38,6 +39,9 @@ std::vector<double> read_band(const Node& b) {
   const double hi = b.at("high").non_negative_number();
   if (hi < lo) b.at("high").fail("a value of at least low (" + num(lo) + ")");
   const double step = b.find("step") ? b.at("step").positive_number() : defaults::problem_band_step_hz;
+  const double points = defaults::grid_point_count(lo, hi, step);
+  if (!(points <= defaults::max_grid_points))
+    b.fail("a band of at most " + num(defaults::max_grid_points) + " frequencies", "a band of " + num(points) + " frequencies");
   return frequency_grid(lo, hi, step);
 }
 
@@ -111,6 +115,89 @@ void check_jacobian(const Node& node, const LimbModel& model, const std::string&
     node.fail("a model with a hand Jacobian for a point mass", "none in " + model_path + " (model '" + model.name + "')");
 }
 
+/// "objective/input": the tremor's amplitude (uniform, or given per muscle with a default for the
+/// others) and, for the given phase assumption, its phase per muscle.
+void read_objective_input(const Node& in, const LimbModel& model, TremorObjectiveSpec& s) {
+  in.allow_only({"distribution", "amplitudes", "default_amplitude", "phases_deg"});
+  std::string dist = in.find("distribution") ? in.at("distribution").string() : (in.find("amplitudes") ? "given" : "uniform");
+  if (dist != "uniform" && dist != "given") in.at("distribution").fail("\"uniform\" or \"given\"");
+  const double fallback = in.find("default_amplitude") ? in.at("default_amplitude").non_negative_number() : (dist == "given" ? 0.0 : 1.0);
+  s.input_amplitude = Eigen::VectorXd::Constant(model.muscle_count(), dist == "uniform" ? 1.0 : fallback);
+  if (auto a = in.find("amplitudes")) {
+    a->expect_object();
+    for (auto it = a->json().begin(); it != a->json().end(); ++it) {
+      const Node item = a->at(it.key());
+      check_place(item, InterventionKind::muscle_gain, it.key(), model);
+      s.input_amplitude(model.muscle_index(it.key())) = item.non_negative_number();
+    }
+  }
+  if (auto ph = in.find("phases_deg")) {
+    ph->expect_object();
+    s.input_phase_rad = Eigen::VectorXd::Zero(model.muscle_count());
+    for (auto it = ph->json().begin(); it != ph->json().end(); ++it) {
+      const Node item = ph->at(it.key());
+      check_place(item, InterventionKind::muscle_gain, it.key(), model);
+      s.input_phase_rad(model.muscle_index(it.key())) = item.number() * 3.14159265358979323846 / 180.0;
+    }
+  }
+  if (s.phases == PhaseAssumption::given && !in.find("phases_deg"))
+    in.fail("\"phases_deg\" (per-muscle phases) for the given phase assumption", "none");
+}
+
+/// "objective/output": the hand's displacement, a set of DOF (weight 1 each) or weights per DOF.
+void read_objective_output(const Node& out, const LimbModel& model, TremorObjectiveSpec& s) {
+  out.allow_only({"dofs", "dof_weights", "hand_mm"});
+  if (auto h = out.find("hand_mm"); h && h->boolean()) {
+    if (!model.hand_jacobian) h->fail("a model with a hand Jacobian for hand displacement", "none in model '" + model.name + "'");
+    s.hand_output = true;
+  } else if (auto d = out.find("dofs")) {
+    s.output_weights = Eigen::VectorXd::Zero(model.dof_count());
+    for (std::size_t i = 0; i < d->size(); ++i) {
+      const Node item = d->at(i);
+      check_place(item, InterventionKind::joint_impedance, item.string(), model);
+      s.output_weights(model.dof_index(item.string())) = 1.0;
+    }
+  } else if (auto w = out.find("dof_weights")) {
+    w->expect_object();
+    s.output_weights = Eigen::VectorXd::Zero(model.dof_count());
+    for (auto it = w->json().begin(); it != w->json().end(); ++it) {
+      const Node item = w->at(it.key());
+      check_place(item, InterventionKind::joint_impedance, it.key(), model);
+      s.output_weights(model.dof_index(it.key())) = item.non_negative_number();
+    }
+  }
+}
+
+/// "objective/frequency": how J(w) is combined over frequencies, and at which.
+void read_objective_frequency(const Node& f, TremorObjectiveSpec& s) {
+  f.allow_only({"aggregation", "frequency_hz", "band_hz", "frequencies_hz", "weights", "power"});
+  const Node agg = f.at("aggregation");
+  try {
+    s.aggregation = parse_frequency_aggregation(agg.string());
+  } catch (const std::invalid_argument&) {
+    agg.fail("one of single, mean, weighted, max, smooth_max");
+  }
+  if (s.aggregation == FrequencyAggregation::single) {
+    s.frequencies_hz = {f.at("frequency_hz").positive_number()};
+  } else if (auto b = f.find("band_hz")) {
+    s.frequencies_hz = read_band(*b);
+  } else {
+    s.frequencies_hz.clear();
+    const Node fs = f.at("frequencies_hz");
+    for (std::size_t i = 0; i < fs.size(); ++i) s.frequencies_hz.push_back(fs.at(i).positive_number());
+    if (s.frequencies_hz.empty()) fs.fail("at least one frequency");
+  }
+  if (s.aggregation == FrequencyAggregation::weighted) {
+    const Node w = f.at("weights");
+    if (w.size() != s.frequencies_hz.size()) w.fail("one weight per frequency (" + std::to_string(s.frequencies_hz.size()) + ")");
+    for (std::size_t i = 0; i < w.size(); ++i) s.frequency_weights.push_back(w.at(i).non_negative_number());
+  }
+  if (auto p = f.find("power")) {
+    s.smooth_max_power = p->number();
+    if (s.smooth_max_power < 1) p->fail("a power of at least 1");
+  }
+}
+
 TremorObjectiveSpec read_objective(const Node& node, const LimbModel& model) {
   node.allow_only({"phases", "input", "output", "frequency"});
   TremorObjectiveSpec s;
@@ -121,85 +208,10 @@ TremorObjectiveSpec read_objective(const Node& node, const LimbModel& model) {
       p->fail("one of sum, rms, given");
     }
   }
-  const auto muscles = model.muscle_names();
-  if (auto in = node.find("input")) {
-    in->allow_only({"distribution", "amplitudes", "default_amplitude", "phases_deg"});
-    std::string dist = in->find("distribution") ? in->at("distribution").string() : (in->find("amplitudes") ? "given" : "uniform");
-    if (dist != "uniform" && dist != "given") in->at("distribution").fail("\"uniform\" or \"given\"");
-    const double fallback = in->find("default_amplitude") ? in->at("default_amplitude").non_negative_number() : (dist == "given" ? 0.0 : 1.0);
-    s.input_amplitude = Eigen::VectorXd::Constant(model.muscle_count(), dist == "uniform" ? 1.0 : fallback);
-    if (auto a = in->find("amplitudes")) {
-      a->expect_object();
-      for (auto it = a->json().begin(); it != a->json().end(); ++it) {
-        const Node item = a->at(it.key());
-        check_place(item, InterventionKind::muscle_gain, it.key(), model);
-        s.input_amplitude(model.muscle_index(it.key())) = item.non_negative_number();
-      }
-    }
-    if (auto ph = in->find("phases_deg")) {
-      ph->expect_object();
-      s.input_phase_rad = Eigen::VectorXd::Zero(model.muscle_count());
-      for (auto it = ph->json().begin(); it != ph->json().end(); ++it) {
-        const Node item = ph->at(it.key());
-        check_place(item, InterventionKind::muscle_gain, it.key(), model);
-        s.input_phase_rad(model.muscle_index(it.key())) = item.number() * 3.14159265358979323846 / 180.0;
-      }
-    }
-    if (s.phases == PhaseAssumption::given && !in->find("phases_deg"))
-      in->fail("\"phases_deg\" (per-muscle phases) for the given phase assumption", "none");
-  } else if (s.phases == PhaseAssumption::given) {
-    node.fail("an \"input\" with \"phases_deg\" for the given phase assumption", "none");
-  }
-  if (auto out = node.find("output")) {
-    out->allow_only({"dofs", "dof_weights", "hand_mm"});
-    if (auto h = out->find("hand_mm"); h && h->boolean()) {
-      if (!model.hand_jacobian) h->fail("a model with a hand Jacobian for hand displacement", "none in model '" + model.name + "'");
-      s.hand_output = true;
-    } else if (auto d = out->find("dofs")) {
-      s.output_weights = Eigen::VectorXd::Zero(model.dof_count());
-      for (std::size_t i = 0; i < d->size(); ++i) {
-        const Node item = d->at(i);
-        check_place(item, InterventionKind::joint_impedance, item.string(), model);
-        s.output_weights(model.dof_index(item.string())) = 1.0;
-      }
-    } else if (auto w = out->find("dof_weights")) {
-      w->expect_object();
-      s.output_weights = Eigen::VectorXd::Zero(model.dof_count());
-      for (auto it = w->json().begin(); it != w->json().end(); ++it) {
-        const Node item = w->at(it.key());
-        check_place(item, InterventionKind::joint_impedance, it.key(), model);
-        s.output_weights(model.dof_index(it.key())) = item.non_negative_number();
-      }
-    }
-  }
-  if (auto f = node.find("frequency")) {
-    f->allow_only({"aggregation", "frequency_hz", "band_hz", "frequencies_hz", "weights", "power"});
-    const Node agg = f->at("aggregation");
-    try {
-      s.aggregation = parse_frequency_aggregation(agg.string());
-    } catch (const std::invalid_argument&) {
-      agg.fail("one of single, mean, weighted, max, smooth_max");
-    }
-    if (s.aggregation == FrequencyAggregation::single) {
-      s.frequencies_hz = {f->at("frequency_hz").positive_number()};
-    } else if (auto b = f->find("band_hz")) {
-      s.frequencies_hz = read_band(*b);
-    } else {
-      s.frequencies_hz.clear();
-      const Node fs = f->at("frequencies_hz");
-      for (std::size_t i = 0; i < fs.size(); ++i) s.frequencies_hz.push_back(fs.at(i).positive_number());
-      if (s.frequencies_hz.empty()) fs.fail("at least one frequency");
-    }
-    if (s.aggregation == FrequencyAggregation::weighted) {
-      const Node w = f->at("weights");
-      if (w.size() != s.frequencies_hz.size()) w.fail("one weight per frequency (" + std::to_string(s.frequencies_hz.size()) + ")");
-      for (std::size_t i = 0; i < w.size(); ++i) s.frequency_weights.push_back(w.at(i).non_negative_number());
-    }
-    if (auto p = f->find("power")) {
-      s.smooth_max_power = p->number();
-      if (s.smooth_max_power < 1) p->fail("a power of at least 1");
-    }
-  }
+  if (auto in = node.find("input")) read_objective_input(*in, model, s);
+  else if (s.phases == PhaseAssumption::given) node.fail("an \"input\" with \"phases_deg\" for the given phase assumption", "none");
+  if (auto out = node.find("output")) read_objective_output(*out, model, s);
+  if (auto f = node.find("frequency")) read_objective_frequency(*f, s);
   try {
     return resolve(s, model);
   } catch (const std::invalid_argument& e) {  // sizes or a hand output that do not fit the model
@@ -259,6 +271,149 @@ OptimiserSpec read_optimiser(const Node& node) {
   return o;
 }
 
+/// "postures": models with the same DOF and muscles as the problem's model (each labelled by its
+/// own name) and how the objective is combined over them.
+void read_postures(const Node& ps, InterventionProblem& p) {
+  ps.allow_only({"models", "combine"});
+  const Node models = ps.at("models");
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const Node item = models.at(i);
+    NamedModel nm;
+    const std::string mp = resolve_path(p.path, item.string());
+    nm.model = load_model(mp);
+    p.input_files.push_back(mp);
+    nm.label = nm.model.name;
+    if (nm.model.dof_names != p.model.dof_names || nm.model.muscle_names() != p.model.muscle_names())
+      item.fail("a model with the same DOF and muscles as " + p.model_path, "other names in " + mp);
+    p.postures.push_back(std::move(nm));
+  }
+  if (auto c = ps.find("combine")) {
+    const std::string s = c->string();
+    if (s == "mean") p.posture_combination = PostureCombination::mean;
+    else if (s == "worst") p.posture_combination = PostureCombination::worst;
+    else c->fail("\"mean\" or \"worst\"");
+  }
+}
+
+/// A point mass sits at the hand: the model and every posture need a hand Jacobian.
+void check_jacobians(const Node& node, const InterventionProblem& p) {
+  check_jacobian(node, p.model, p.model_path);
+  for (const auto& nm : p.postures) check_jacobian(node, nm.model, nm.label);
+}
+
+/// One entry of "interventions": its kind, where it acts and its variables (each with a value).
+Intervention read_intervention(const Node& node, const InterventionProblem& p) {
+  const InterventionKind kind = read_kind(node);
+  Intervention iv;
+  iv.kind = kind;
+  switch (kind) {
+    case InterventionKind::joint_impedance:
+      node.allow_only({"kind", "dof", "inertia", "damping", "stiffness", "label"});
+      iv.where = node.at("dof").string();
+      check_place(node.at("dof"), kind, iv.where, p.model);
+      break;
+    case InterventionKind::point_mass:
+      node.allow_only({"kind", "mass_kg", "radius_of_gyration_m", "label"});
+      iv.where = "hand";
+      check_jacobians(node, p);
+      if (auto r = node.find("radius_of_gyration_m")) iv.radius_of_gyration_m = r->non_negative_number();
+      break;
+    case InterventionKind::muscle_gain:
+      node.allow_only({"kind", "muscle", "reduction", "label"});
+      iv.where = node.at("muscle").string();
+      check_place(node.at("muscle"), kind, iv.where, p.model);
+      break;
+  }
+  iv.variables = read_kind_variables(node, kind, true);
+  return iv;
+}
+
+/// One entry of "candidates": a device the search may place, with a name not used before (in
+/// `names`), the places it may go and its variables' bounds.
+Candidate read_candidate(const Node& node, const InterventionProblem& p, std::set<std::string>& names) {
+  Candidate c;
+  c.kind = read_kind(node);
+  c.name = node.find("name") ? node.at("name").string() : to_string(c.kind);
+  if (!names.insert(c.name).second) node.at("name").fail("a candidate name not used before", "'" + c.name + "' again");
+  switch (c.kind) {
+    case InterventionKind::joint_impedance:
+      node.allow_only({"kind", "name", "dofs", "inertia", "damping", "stiffness"});
+      c.places = read_places(node, "dofs", c.kind, p.model);
+      break;
+    case InterventionKind::point_mass:
+      node.allow_only({"kind", "name", "mass_kg", "radius_of_gyration_m"});
+      c.places = {"hand"};
+      check_jacobians(node, p);
+      if (auto r = node.find("radius_of_gyration_m")) c.radius_of_gyration_m = r->non_negative_number();
+      break;
+    case InterventionKind::muscle_gain:
+      node.allow_only({"kind", "name", "muscles", "reduction", "max_muscles"});
+      c.places = read_places(node, "muscles", c.kind, p.model);
+      if (auto mm = node.find("max_muscles")) {
+        const long v = mm->integer();
+        if (v < 1 || v > static_cast<long>(c.places.size()))
+          mm->fail("an integer from 1 to the number of muscles listed (" + std::to_string(c.places.size()) + ")");
+        c.max_places = static_cast<int>(v);
+      }
+      break;
+  }
+  c.variables = read_kind_variables(node, c.kind, false);
+  return c;
+}
+
+/// "search": settings of the placement search over the candidates already in `s`.
+void read_search(const Node& se, SearchSpec& s) {
+  se.allow_only({"max_devices", "optimiser", "multistart", "seed", "threads"});
+  if (auto md = se.find("max_devices")) {
+    const long v = md->integer();
+    if (v < 1 || v > static_cast<long>(s.candidates.size()))
+      md->fail("an integer from 1 to the number of candidates (" + std::to_string(s.candidates.size()) + ")");
+    s.max_devices = static_cast<int>(v);
+  }
+  if (auto o = se.find("optimiser")) s.optimiser = read_optimiser(*o);
+  if (auto ms = se.find("multistart")) {
+    const long v = ms->integer();
+    if (v < 1 || v > 1000) ms->fail("an integer from 1 to 1000");
+    s.multistart = static_cast<int>(v);
+  }
+  if (auto sd = se.find("seed")) {
+    const long v = sd->integer();
+    if (v < 0) sd->fail("a non-negative integer");
+    s.seed = static_cast<std::uint64_t>(v);
+  }
+  if (auto th = se.find("threads")) {
+    const long v = th->integer();
+    if (v < 1 || v > 64) th->fail("an integer from 1 to 64");
+    s.threads = static_cast<int>(v);
+  }
+}
+
+/// "candidates" and, with them, "search" (a "search" without candidates is refused).
+std::optional<SearchSpec> read_search_spec(const Node& root, const InterventionProblem& p) {
+  if (auto cs = root.find("candidates")) {
+    SearchSpec s;
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < cs->size(); ++i) s.candidates.push_back(read_candidate(cs->at(i), p, names));
+    if (auto se = root.find("search")) read_search(*se, s);
+    return s;
+  }
+  if (auto se = root.find("search")) se->fail("a \"candidates\" list to go with \"search\"", "no candidates");
+  return std::nullopt;
+}
+
+void read_sweep(const Node& sw, SweepSpec& sweep) {
+  sw.allow_only({"scales", "reference_mass_kg", "radius_of_gyration_m", "band_hz", "hand_mass"});
+  if (auto sc = sw.find("scales")) {
+    sweep.scales.clear();
+    for (std::size_t i = 0; i < sc->size(); ++i) sweep.scales.push_back(sc->at(i).positive_number());
+    if (sweep.scales.empty()) sc->fail("at least one scale");
+  }
+  if (auto m = sw.find("reference_mass_kg")) sweep.reference_mass_kg = m->positive_number();
+  if (auto r = sw.find("radius_of_gyration_m")) sweep.radius_of_gyration_m = r->non_negative_number();
+  if (auto b = sw.find("band_hz")) sweep.frequencies_hz = read_band(*b);
+  if (auto h = sw.find("hand_mass")) sweep.include_hand_mass = h->boolean();
+}
+
 }  // namespace
 
 InterventionProblem load_intervention_problem(const std::string& path) {
@@ -275,137 +430,17 @@ InterventionProblem load_intervention_problem(const std::string& path) {
   if (auto d = root.find("description")) p.description = d->string();
   p.model_path = resolve_path(path, root.at("model").string());
   p.model = load_model(p.model_path);
-  if (auto ps = root.find("postures")) {
-    ps->allow_only({"models", "combine"});
-    const Node models = ps->at("models");
-    for (std::size_t i = 0; i < models.size(); ++i) {
-      const Node item = models.at(i);
-      NamedModel nm;
-      const std::string mp = resolve_path(path, item.string());
-      nm.model = load_model(mp);
-      nm.label = nm.model.name;
-      if (nm.model.dof_names != p.model.dof_names || nm.model.muscle_names() != p.model.muscle_names())
-        item.fail("a model with the same DOF and muscles as " + p.model_path, "other names in " + mp);
-      p.postures.push_back(std::move(nm));
-    }
-    if (auto c = ps->find("combine")) {
-      const std::string s = c->string();
-      if (s == "mean") p.posture_combination = PostureCombination::mean;
-      else if (s == "worst") p.posture_combination = PostureCombination::worst;
-      else c->fail("\"mean\" or \"worst\"");
-    }
-  }
+  p.input_files = {p.path, p.model_path};
+  if (auto ps = root.find("postures")) read_postures(*ps, p);
   p.objective = root.find("objective") ? read_objective(root.at("objective"), p.model) : resolve(TremorObjectiveSpec{}, p.model);
   if (auto c = root.find("constraints")) p.constraints = read_constraints(*c);
-  auto models_to_check = [&]() {
-    std::vector<std::pair<const LimbModel*, std::string>> out{{&p.model, p.model_path}};
-    for (const auto& nm : p.postures) out.push_back({&nm.model, nm.label});
-    return out;
-  };
-  if (auto ivs = root.find("interventions")) {
-    for (std::size_t i = 0; i < ivs->size(); ++i) {
-      const Node node = ivs->at(i);
-      const InterventionKind kind = read_kind(node);
-      Intervention iv;
-      iv.kind = kind;
-      switch (kind) {
-        case InterventionKind::joint_impedance:
-          node.allow_only({"kind", "dof", "inertia", "damping", "stiffness", "label"});
-          iv.where = node.at("dof").string();
-          check_place(node.at("dof"), kind, iv.where, p.model);
-          break;
-        case InterventionKind::point_mass:
-          node.allow_only({"kind", "mass_kg", "radius_of_gyration_m", "label"});
-          iv.where = "hand";
-          for (const auto& [m, label] : models_to_check()) check_jacobian(node, *m, label);
-          if (auto r = node.find("radius_of_gyration_m")) iv.radius_of_gyration_m = r->non_negative_number();
-          break;
-        case InterventionKind::muscle_gain:
-          node.allow_only({"kind", "muscle", "reduction", "label"});
-          iv.where = node.at("muscle").string();
-          check_place(node.at("muscle"), kind, iv.where, p.model);
-          break;
-      }
-      iv.variables = read_kind_variables(node, kind, true);
-      p.design.interventions.push_back(std::move(iv));
-    }
-  }
-  if (auto cs = root.find("candidates")) {
-    SearchSpec s;
-    std::set<std::string> names;
-    for (std::size_t i = 0; i < cs->size(); ++i) {
-      const Node node = cs->at(i);
-      Candidate c;
-      c.kind = read_kind(node);
-      c.name = node.find("name") ? node.at("name").string() : to_string(c.kind);
-      if (!names.insert(c.name).second) node.at("name").fail("a candidate name not used before", "'" + c.name + "' again");
-      switch (c.kind) {
-        case InterventionKind::joint_impedance:
-          node.allow_only({"kind", "name", "dofs", "inertia", "damping", "stiffness"});
-          c.places = read_places(node, "dofs", c.kind, p.model);
-          break;
-        case InterventionKind::point_mass:
-          node.allow_only({"kind", "name", "mass_kg", "radius_of_gyration_m"});
-          c.places = {"hand"};
-          for (const auto& [m, label] : models_to_check()) check_jacobian(node, *m, label);
-          if (auto r = node.find("radius_of_gyration_m")) c.radius_of_gyration_m = r->non_negative_number();
-          break;
-        case InterventionKind::muscle_gain:
-          node.allow_only({"kind", "name", "muscles", "reduction", "max_muscles"});
-          c.places = read_places(node, "muscles", c.kind, p.model);
-          if (auto mm = node.find("max_muscles")) {
-            const long v = mm->integer();
-            if (v < 1 || v > static_cast<long>(c.places.size()))
-              mm->fail("an integer from 1 to the number of muscles listed (" + std::to_string(c.places.size()) + ")");
-            c.max_places = static_cast<int>(v);
-          }
-          break;
-      }
-      c.variables = read_kind_variables(node, c.kind, false);
-      s.candidates.push_back(std::move(c));
-    }
-    if (auto se = root.find("search")) {
-      se->allow_only({"max_devices", "optimiser", "multistart", "seed", "threads"});
-      if (auto md = se->find("max_devices")) {
-        const long v = md->integer();
-        if (v < 1 || v > static_cast<long>(s.candidates.size()))
-          md->fail("an integer from 1 to the number of candidates (" + std::to_string(s.candidates.size()) + ")");
-        s.max_devices = static_cast<int>(v);
-      }
-      if (auto o = se->find("optimiser")) s.optimiser = read_optimiser(*o);
-      if (auto ms = se->find("multistart")) {
-        const long v = ms->integer();
-        if (v < 1 || v > 1000) ms->fail("an integer from 1 to 1000");
-        s.multistart = static_cast<int>(v);
-      }
-      if (auto sd = se->find("seed")) {
-        const long v = sd->integer();
-        if (v < 0) sd->fail("a non-negative integer");
-        s.seed = static_cast<std::uint64_t>(v);
-      }
-      if (auto th = se->find("threads")) {
-        const long v = th->integer();
-        if (v < 1 || v > 64) th->fail("an integer from 1 to 64");
-        s.threads = static_cast<int>(v);
-      }
-    }
-    p.search = std::move(s);
-  } else if (auto se = root.find("search")) {
-    se->fail("a \"candidates\" list to go with \"search\"", "no candidates");
-  }
-  if (auto sw = root.find("sweep")) {
-    sw->allow_only({"scales", "reference_mass_kg", "radius_of_gyration_m", "band_hz", "hand_mass"});
-    if (auto sc = sw->find("scales")) {
-      p.sweep.scales.clear();
-      for (std::size_t i = 0; i < sc->size(); ++i) p.sweep.scales.push_back(sc->at(i).positive_number());
-      if (p.sweep.scales.empty()) sc->fail("at least one scale");
-    }
-    if (auto m = sw->find("reference_mass_kg")) p.sweep.reference_mass_kg = m->positive_number();
-    if (auto r = sw->find("radius_of_gyration_m")) p.sweep.radius_of_gyration_m = r->non_negative_number();
-    if (auto b = sw->find("band_hz")) p.sweep.frequencies_hz = read_band(*b);
-    if (auto h = sw->find("hand_mass")) p.sweep.include_hand_mass = h->boolean();
-  }
-  p.report_frequencies_hz = root.find("report_band_hz") ? read_band(root.at("report_band_hz")) : frequency_grid(defaults::tremor_band_low_hz, defaults::tremor_band_high_hz, defaults::report_band_step_hz);
+  if (auto ivs = root.find("interventions"))
+    for (std::size_t i = 0; i < ivs->size(); ++i) p.design.interventions.push_back(read_intervention(ivs->at(i), p));
+  p.search = read_search_spec(root, p);
+  if (auto sw = root.find("sweep")) read_sweep(*sw, p.sweep);
+  p.report_frequencies_hz = root.find("report_band_hz") ? read_band(root.at("report_band_hz"))
+                                                        : frequency_grid(defaults::tremor_band_low_hz, defaults::tremor_band_high_hz,
+                                                                         defaults::report_band_step_hz);
   return p;
 }
 

@@ -1,8 +1,10 @@
 #include "json_reader.hpp"
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace tremor {
@@ -27,9 +29,75 @@ std::string describe(const nlohmann::json& v) {
   return type + " " + text;
 }
 
+namespace {
+
+/// Deepest nesting accepted: the formats need 6 levels; a deeper document is refused before the
+/// readers walk it.
+constexpr int max_nesting = 64;
+
+// Where the parser is, as a JSON pointer, from nlohmann's parse events: a duplicate key, a
+// number beyond double or a document nested too deep is reported at its own pointer.
+class PathTracker {
+ public:
+  explicit PathTracker(std::string source) : source_(std::move(source)) {}
+
+  bool on_event(nlohmann::json::parse_event_t event, const nlohmann::json& parsed) {
+    using E = nlohmann::json::parse_event_t;
+    if (event == E::key) {
+      Frame& f = frames_.back();
+      f.key = parsed.get<std::string>();
+      if (!f.keys.insert(f.key).second)
+        throw InputError(source_, pointer(), "each key once in an object", "the key '" + f.key + "' again");
+      return true;
+    }
+    if (event == E::object_end || event == E::array_end) {
+      frames_.pop_back();
+      return true;
+    }
+    if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;  // an array element starts
+    if (event == E::object_start || event == E::array_start) {
+      if (static_cast<int>(frames_.size()) >= max_nesting)
+        throw InputError(source_, pointer(), "at most " + std::to_string(max_nesting) + " levels of nesting", "deeper nesting");
+      frames_.push_back({event == E::object_start, {}, {}, -1});
+    }
+    return true;
+  }
+
+  /// The pointer of the value being read (after a key: that key's value; in an array: the next
+  /// element when no element has started).
+  std::string pointer(bool next_element = false) const {
+    std::string out;
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      const Frame& f = frames_[i];
+      if (f.object) {
+        if (!f.key.empty() || !f.keys.empty()) out += "/" + pointer_token(f.key);
+      } else {
+        const long index = f.index + (next_element && i + 1 == frames_.size() ? 1 : 0);
+        if (index >= 0) out += "/" + std::to_string(index);
+      }
+    }
+    return out;
+  }
+
+ private:
+  struct Frame {
+    bool object = false;
+    std::set<std::string> keys;
+    std::string key;  ///< the last key read
+    long index = -1;  ///< the last element started
+  };
+  std::string source_;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
+
 nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
+  PathTracker path(source);
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(text, [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+      return path.on_event(event, parsed);
+    });
   } catch (const nlohmann::json::parse_error& e) {
     // nlohmann's byte offset is 1-based; turn it into line and column for the reader.
     std::size_t line = 1, col = 1;
@@ -44,11 +112,11 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
                      "a syntax error at line " + std::to_string(line) + ", column " + std::to_string(col) +
                          (colon == std::string::npos ? "" : " (" + what.substr(colon + 2) + ")"));
   } catch (const nlohmann::json::out_of_range& e) {
-    // A number literal beyond the range of double (1e400) is reported as out_of_range, not as a
-    // parse error, and carries no position.
+    // A number literal beyond the range of double (1e400) is reported as out_of_range, before its
+    // value event: the tracker's pointer is where it stands.
     std::string what = e.what();
     const auto bracket = what.find("] ");
-    throw InputError(source, "", "valid JSON",
+    throw InputError(source, path.pointer(true), "a number within the range of double (about 1.8e308)",
                      "a number that overflows a double (" + (bracket == std::string::npos ? what : what.substr(bracket + 2)) + ")");
   }
 }
@@ -98,8 +166,11 @@ Node Node::at(const std::string& key) const {
 std::optional<Node> Node::find(const std::string& key) const {
   expect_object();
   auto it = value_->find(key);
-  if (it == value_->end() || it->is_null()) return std::nullopt;
-  return Node(*it, file_, pointer_ + "/" + pointer_token(key));
+  if (it == value_->end()) return std::nullopt;
+  // null is not "absent": "max_weakness_N": null must not silently drop a budget.
+  const Node n(*it, file_, pointer_ + "/" + pointer_token(key));
+  if (it->is_null()) n.fail("a value (leave the key out for the default)", "null");
+  return n;
 }
 
 Node Node::at(std::size_t index) const {
@@ -149,7 +220,15 @@ double Node::non_negative_number() const {
 
 long Node::integer() const {
   if (!value_->is_number_integer()) fail("an integer");
+  if (value_->is_number_unsigned() && value_->get<unsigned long>() > static_cast<unsigned long>(std::numeric_limits<long>::max()))
+    fail("an integer of at most " + std::to_string(std::numeric_limits<long>::max()));
   return value_->get<long>();
+}
+
+long Node::integer(long lowest, long highest) const {
+  const long v = integer();
+  if (v < lowest || v > highest) fail("an integer from " + std::to_string(lowest) + " to " + std::to_string(highest));
+  return v;
 }
 
 bool Node::boolean() const {

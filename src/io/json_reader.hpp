@@ -34,6 +34,7 @@ class Node {
 
   bool has(const std::string& key) const;
   Node at(const std::string& key) const;  ///< required member
+  /// An optional member: nullopt when the key is absent; fails when it holds null.
   std::optional<Node> find(const std::string& key) const;
   Node at(std::size_t index) const;
   std::size_t size() const;  ///< array length (fails unless an array)
@@ -46,6 +47,7 @@ class Node {
   double positive_number() const;
   double non_negative_number() const;
   long integer() const;
+  long integer(long lowest, long highest) const;  ///< fails outside [lowest, highest]
   bool boolean() const;
   std::string string() const;
   std::vector<std::string> string_list() const;

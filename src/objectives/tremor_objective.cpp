@@ -109,21 +109,16 @@ struct FrequencyTerms {
   Eigen::MatrixXcd weight;  // W^Y (outputs x m): dJ = Re sum W^Y o dY
 };
 
-// The terms at frequency f; `ws` (of this model) keeps the factorisation of Z(w) for the adjoint.
+// The terms at frequency f; `ws` (bound to this model) keeps the factorisation of Z(w) for the
+// adjoint. G1 = diag(C) diag(h) is applied in two steps, h (activation_dynamics) first: the
+// gradient in C needs F = Z^-1 M diag(h), which G / C would not give where C_k = 0.
 void evaluate_frequency(const LimbModel& model, const TremorObjectiveSpec& s, const Eigen::MatrixXd& p, double f, bool weights,
                         ResponseWorkspace& ws, FrequencyTerms& t) {
   const double w = angular_frequency(f);
   const Eigen::Index m = model.muscle_count();
-  ws.force(model, w, t.unit);  // Z^-1 M
-  Eigen::VectorXcd g1(m);
-  Eigen::VectorXd c(m);
-  for (Eigen::Index k = 0; k < m; ++k) {
-    const Muscle& mu = model.muscles[static_cast<std::size_t>(k)];
-    g1(k) = 1.0 / (Complex(1.0, w * mu.t1_s) * Complex(1.0, w * mu.t2_s));
-    c(k) = mu.peak_force_n;
-  }
-  t.unit *= g1.asDiagonal();
-  t.g = t.unit * c.asDiagonal();
+  ws.force(w, t.unit);  // Z^-1 M
+  t.unit *= activation_dynamics(model, w).asDiagonal();
+  t.g = t.unit * model.peak_forces_n().asDiagonal();
   const Eigen::MatrixXcd y = p.cast<Complex>() * t.g;
   const Eigen::Index r = y.rows();
   const Eigen::VectorXd& a = s.input_amplitude;
@@ -322,7 +317,7 @@ void DesignEvaluator::constraints(const Eigen::VectorXd& x, Eigen::Ref<Eigen::Ve
     Eigen::MatrixXcd g3;
     for (std::size_t f = 0; f < vf.size(); ++f) {
       const double w = angular_frequency(vf[f]);
-      ws.impedance(model, w, g3);
+      ws.impedance(w, g3);
       for (Eigen::Index i = 0; i < n; ++i) {
         const Complex gii = g3(i, i);
         const double mag = std::abs(gii);

@@ -8,10 +8,21 @@
 
 #include <chrono>
 #include <cmath>
+#include <mutex>
 
 namespace tremor::optimise_detail {
 
 namespace {
+
+// Debian's Ipopt factorises with the sequential MUMPS (libmumps-seq), whose Fortran module
+// variables and its MPI stub are process-wide: two solves at once corrupt each other (segmentation
+// faults, "Attempt to DEALLOCATE unallocated", MPI_ABORT). Every Ipopt solve of the process holds
+// this lock from the application's creation to its destruction, so the placement search may run
+// on any number of threads: NLopt placements still run concurrently, Ipopt ones one at a time.
+std::mutex& ipopt_lock() {
+  static std::mutex lock;
+  return lock;
+}
 
 using Ipopt::Index;
 using Ipopt::Number;
@@ -193,6 +204,7 @@ OptimiserResult minimise_ipopt(const OptimisationProblem& p, const OptimiserSpec
   r.algorithm = "ipopt";
   r.x = p.start;
   if (!evaluate_start(p, r)) return r;
+  const std::lock_guard<std::mutex> one_solve_at_a_time(ipopt_lock());
   Ipopt::SmartPtr<Nlp> nlp = new Nlp(p);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", spec.verbose ? 5 : 0);

@@ -32,4 +32,9 @@ Analysis parse_analysis(const std::string& name) {
   throw std::invalid_argument("unknown analysis '" + name + "' (expected one of " + list + ")");
 }
 
+std::vector<std::string> files_read(const AnalysisProblem& p) {
+  if (!p.input_files.empty()) return p.input_files;
+  return {p.path, p.model_path};
+}
+
 }  // namespace tremor

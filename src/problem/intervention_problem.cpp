@@ -8,6 +8,11 @@ std::string to_string(PostureCombination combination) {
   return combination == PostureCombination::worst ? "worst" : "mean";
 }
 
+std::vector<std::string> files_read(const InterventionProblem& p) {
+  if (!p.input_files.empty()) return p.input_files;
+  return {p.path, p.model_path};
+}
+
 SearchInputs search_inputs(const InterventionProblem& p) {
   if (!p.search) throw std::invalid_argument(p.path + ": no candidates to search");
   SearchInputs in;

@@ -1,5 +1,5 @@
 // Shared pieces of the evaluation and sweep reports: units and symbols of the kinds, the objective
-// in words and in JSON, ratio heatmaps, figure rendering and the files section.
+// in words and in JSON, and ratio heatmaps.
 #include "intervention_common.hpp"
 
 #include "tremor/report/plot.hpp"
@@ -8,14 +8,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 namespace tremor::report_detail {
 
 using ordered_json = Json;
 
 // ---- text --------------------------------------------------------------------------------------
-
 
 std::string hz(double f) { return format_number(f, 6); }
 
@@ -112,9 +110,6 @@ Json problem_json(const std::string& name, const std::string& description, const
 
 // ---- figures -----------------------------------------------------------------------------------
 
-
-
-
 /// A CSV matrix for a heatmap: first row the column names (after a corner cell), first column
 /// the row names.
 std::string matrix_csv(const std::string& corner, const std::vector<std::string>& rows, const std::vector<std::string>& cols,
@@ -159,7 +154,6 @@ std::string ratio_cbtics(double r) {
   return s + ")\nset mcbtics default\n";
 }
 
-
 Panel ratio_panel(const RatioHeatmap& h) {
   Heatmap hm;
   hm.file = h.file;
@@ -184,35 +178,6 @@ Panel ratio_panel(const RatioHeatmap& h) {
   return p;
 }
 
-void render_all(const std::vector<ReportFigure>& figures, const ResultsFolder& folder, const InterventionReportOptions& options,
-                std::vector<std::string>& files) {
-  PlotOptions plot;
-  plot.gnuplot = options.gnuplot;
-  std::vector<Figure> all;
-  for (const auto& f : figures) all.push_back(f.figure);
-  for (const auto& rf : render_figures(all, folder.staging(), plot, options.plots)) {  // gnuplot in parallel
-    files.push_back(rf.script);
-    for (const auto& i : rf.images) files.push_back(i);
-  }
-}
-
-std::string files_section(const std::string& main_json, const std::string& json_description, const std::vector<DataFile>& data,
-                          const std::vector<std::string>& figure_files, bool plots, const std::string& gnuplot_text) {
-  std::ostringstream md;
-  md << "## Files in this folder\n\n";
-  md << "- [report.md](report.md): this report\n";
-  md << "- [" << main_json << "](" << main_json << "): " << json_description << "\n";
-  for (const auto& d : data) md << "- [" << d.name << "](" << d.name << "): " << d.description << "\n";
-  std::vector<std::string> figs;
-  for (const auto& f : figure_files) figs.push_back("[" + f + "](" + f + ")");
-  if (!figs.empty()) md << "- Figures and their gnuplot scripts: " << join(figs, ", ") << "\n";
-  md << "\n";
-  if (plots && !gnuplot_text.empty()) md << "<sub>Figures drawn by " << gnuplot_text << ".</sub>\n";
-  return md.str();
-}
-
-// ---- evaluation ------------------------------------------------------------------------------
-
 Json checks_json(const std::vector<ConstraintCheck>& checks) {
   Json a = Json::array();
   for (const auto& c : checks) {
@@ -233,6 +198,5 @@ std::string ratio_text(double v) {
   }
   return fixed(v, 7);
 }
-
 
 }  // namespace tremor::report_detail

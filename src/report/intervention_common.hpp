@@ -1,6 +1,6 @@
 // Private helpers shared by the evaluation and sweep reports (src/report/evaluation_report.cpp and
 // sweep_report.cpp): units and symbols of the sweep's kinds, the objective in words and in JSON,
-// ratio heatmaps, figure rendering and the files section.
+// ratio heatmaps.
 #pragma once
 
 #include "json_writer.hpp"
@@ -8,7 +8,6 @@
 #include "tremor/objectives/tremor_objective.hpp"
 #include "tremor/report/files.hpp"
 #include "tremor/report/plot.hpp"
-#include "tremor/report/report_options.hpp"
 #include "tremor/studies/evaluation_study.hpp"
 
 #include <Eigen/Core>
@@ -36,11 +35,6 @@ Json objective_json(const TremorObjectiveSpec& spec, const std::vector<std::stri
 Json problem_json(const std::string& name, const std::string& description, const std::string& file, const std::string& model,
                   const std::string& model_file);
 
-/// A data file of a report: its name, its content and a line describing it.
-struct DataFile {
-  std::string name, content, description;
-};
-
 /// A CSV matrix for a heatmap: first row the column names (after a corner cell), first column
 /// the row names.
 std::string matrix_csv(const std::string& corner, const std::vector<std::string>& rows, const std::vector<std::string>& cols,
@@ -60,13 +54,6 @@ struct RatioHeatmap {
   bool labels = true, colour_box = true;
 };
 Panel ratio_panel(const RatioHeatmap& heatmap);
-
-/// Renders the figures (gnuplot runs in parallel) and appends the files written to `files`.
-void render_all(const std::vector<ReportFigure>& figures, const ResultsFolder& folder, const InterventionReportOptions& options,
-                std::vector<std::string>& files);
-/// The "Files in this folder" section of report.md.
-std::string files_section(const std::string& main_json, const std::string& json_description, const std::vector<DataFile>& data,
-                          const std::vector<std::string>& figure_files, bool plots, const std::string& gnuplot_text);
 
 Json checks_json(const std::vector<ConstraintCheck>& checks);
 /// A ratio with 3 decimals, or more when 3 would show a change as 1.000.

@@ -55,6 +55,12 @@ std::string blocks_markdown(const Section& section, const FigureNumbers& numbers
   return md;
 }
 
+std::string table_block(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
+  std::string t = md_table(header, rows);
+  t.pop_back();
+  return t;
+}
+
 std::string files_markdown(const std::string& main_json, const std::string& json_description, const std::vector<Section>& sections,
                            const std::vector<std::string>& figure_files, bool plots, const std::string& gnuplot_text) {
   std::ostringstream md;

@@ -65,6 +65,10 @@ class FigureNumbers {
 /// on from `figure_number` (which is advanced), tokens resolved.
 std::string blocks_markdown(const Section& section, const FigureNumbers& numbers, int& figure_number, bool plots);
 
+/// md_table() without its last newline, as a block's Markdown (blocks_markdown() ends every block
+/// with a blank line).
+std::string table_block(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
+
 /// The list of files in the folder: report.md, the main JSON file, every data file of the
 /// sections, the figures and their scripts; then the gnuplot version when figures were drawn.
 std::string files_markdown(const std::string& main_json, const std::string& json_description, const std::vector<Section>& sections,

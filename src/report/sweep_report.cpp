@@ -1,18 +1,20 @@
 // `tremor sweep`: the JSON, CSV, heatmaps (gnuplot) and report.md of a sweep. Keys and files are
-// documented in include/tremor/report/sweep_report.hpp.
+// documented in include/tremor/report/sweep_report.hpp. The CSVs and heatmaps are Sections of
+// the shared report mechanism (report_document.hpp); the Markdown around them is written here.
 #include "tremor/report/sweep_report.hpp"
 
 #include "intervention_common.hpp"
+
 #include "json_writer.hpp"
+#include "report_document.hpp"
 #include "report_text.hpp"
 #include "tremor/report/plot.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <map>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace tremor {
 
@@ -22,10 +24,6 @@ using ordered_json = report_detail::Json;
 using report_detail::number_json;
 using report_detail::to_json;
 using namespace report_detail;
-
-}  // namespace
-
-namespace {
 
 using Cell = SweepCell;
 
@@ -80,6 +78,421 @@ std::vector<PrincipleText> principle_texts(const SweepStudy& st) {
   return out;
 }
 
+/// What every part of the report needs: the study, its problem and names derived from them.
+struct SweepContext {
+  const SweepStudy& st;
+  const SweepResult& s;
+  const SweepSummary& sum;
+  const InterventionProblem& problem;
+  std::size_t nk = 0, ns = 0, nf = 0, n = 0;  ///< kinds, scales, frequencies, DOF
+  std::vector<std::string> freq_names{};      ///< the frequencies as column names (Hz)
+  std::string weighted_name{};                ///< "tremor at FPS, WFE and WRUD": the objective's DOF
+  std::vector<std::size_t> joint_kinds{};     ///< kinds added at a DOF (inertia, damping, stiffness)
+  std::optional<std::size_t> hand_kind{};     ///< the hand mass, when it was swept
+};
+
+SweepContext make_context(const SweepStudy& st, const InterventionProblem& problem) {
+  const SweepResult& s = st.sweep;
+  SweepContext c{st, s, st.summary, problem};
+  c.nk = s.kinds.size();
+  c.ns = s.scales.size();
+  c.nf = s.frequencies_hz.size();
+  c.n = s.dofs.size();
+  for (double f : s.frequencies_hz) c.freq_names.push_back(hz(f));
+  c.weighted_name = "tremor at " + join_and(st.summary.weighted_dofs);
+  for (std::size_t k = 0; k < c.nk; ++k) {
+    if (s.kinds[k] == "hand_mass") c.hand_kind = k;
+    else c.joint_kinds.push_back(k);
+  }
+  return c;
+}
+
+// ---- the data files and heatmaps, as Sections (no headings: the Markdown prints only their figures)
+
+/// sweep_tremor_ratio.csv and sweep_objective_ratio.csv: every ratio of the sweep, one per row.
+Section sweep_data_section(const SweepContext& c) {
+  const SweepResult& s = c.s;
+  std::vector<std::vector<std::string>> rows, orows;
+  for (std::size_t k = 0; k < c.nk; ++k)
+    for (std::size_t w = 0; w < s.where[k].size(); ++w)
+      for (std::size_t sc = 0; sc < c.ns; ++sc) {
+        const std::string amount = format_number(s.amounts[k][w][sc]);
+        orows.push_back({s.kinds[k], s.where[k][w], format_number(s.scales[sc]), amount, format_number(s.objective_ratio[k][w][sc])});
+        for (std::size_t f = 0; f < c.nf; ++f)
+          for (std::size_t d = 0; d < c.n; ++d)
+            rows.push_back({s.kinds[k], s.where[k][w], format_number(s.scales[sc]), amount, format_number(s.frequencies_hz[f]), s.dofs[d],
+                            format_number(s.tremor_ratio[k][w][sc][f][d])});
+      }
+  Section out;
+  out.add_data("sweep_tremor_ratio.csv", csv_table({"kind", "where", "scale", "amount", "frequency_hz", "dof_measured", "ratio"}, rows),
+               "tremor with / without for every kind, place, scale, frequency and measured DOF (amount in the kind's unit)");
+  out.add_data("sweep_objective_ratio.csv", csv_table({"kind", "where", "scale", "amount", "objective_ratio"}, orows),
+               "the objective with / without for every kind, place and scale");
+  return out;
+}
+
+/// heat_objective.csv and its heatmap: the objective ratio, DOF where added x (joint kind, scale).
+Section objective_overview_section(const SweepContext& c) {
+  const SweepResult& s = c.s;
+  std::vector<std::string> cols;
+  for (std::size_t k : c.joint_kinds)
+    for (std::size_t sc = 0; sc < c.ns; ++sc) cols.push_back(s.kinds[k] + " x" + format_number(s.scales[sc], 6));
+  std::vector<std::vector<double>> values(c.n);
+  std::vector<double> all;
+  for (std::size_t w = 0; w < c.n; ++w)
+    for (std::size_t k : c.joint_kinds)
+      for (std::size_t sc = 0; sc < c.ns; ++sc) {
+        values[w].push_back(s.objective_ratio[k][w][sc]);
+        all.push_back(s.objective_ratio[k][w][sc]);
+      }
+  Section out;
+  out.add_data("heat_objective.csv", matrix_csv("added_at", s.dofs, cols, values),
+               "objective ratio: rows the DOF where the element is added, columns kind and scale");
+  RatioHeatmap h;
+  h.file = "heat_objective.csv";
+  h.rows = c.n;
+  h.columns = cols.size();
+  h.range = ratio_range(all);
+  h.title = "Objective with / without: red = tremor increases, blue = decreases";
+  h.x_label = "kind and amount (multiple of the DOF's own diagonal value)";
+  h.y_label = "added at";
+  Panel p = ratio_panel(h);
+  p.settings += "set lmargin 9\nset rmargin 14\nset bmargin 8\n";
+  Figure f{.name = "fig_sweep_objective", .width_px = static_cast<int>(260 + 80 * cols.size()),
+           .height_px = static_cast<int>(260 + 48 * c.n), .body = panel_script(p), .data_files = {h.file},
+           .description = "objective ratio of every kind, place and scale"};
+  out.add_figure({f, "objective ratio overview",
+                  "The objective (" + c.weighted_name + ", aggregated over frequency) with the element added over without, for "
+                  "each DOF where it is added (rows) and each kind and amount (columns). Red cells are where adding it "
+                  "increases tremor (principles 5 and 6: the wrong DOF), blue cells where it suppresses tremor; the colour "
+                  "scale is logarithmic and symmetric about 1 (white)."});
+  return out;
+}
+
+/// The heatmap files of one joint kind (one band-mean and one weighted file per scale) and every
+/// ratio they hold, for the colour ranges.
+struct KindHeatmaps {
+  std::vector<std::string> band_files, weighted_files;
+  std::vector<double> band_all, weighted_all;
+};
+
+KindHeatmaps add_kind_data(const SweepContext& c, std::size_t k, Section& out) {
+  const SweepResult& s = c.s;
+  const std::string& kind = s.kinds[k];
+  KindHeatmaps m;
+  for (std::size_t sc = 0; sc < c.ns; ++sc) {
+    std::vector<std::vector<double>> bv(c.n), wv(c.n);
+    for (std::size_t w = 0; w < c.n; ++w) {
+      bv[w] = c.sum.band_ratio[k][w][sc];
+      wv[w] = c.sum.weighted_ratio[k][w][sc];
+      m.band_all.insert(m.band_all.end(), bv[w].begin(), bv[w].end());
+      m.weighted_all.insert(m.weighted_all.end(), wv[w].begin(), wv[w].end());
+    }
+    const std::string bf = "heat_band_" + kind + "_s" + std::to_string(sc + 1) + ".csv";
+    const std::string wf = "heat_weighted_" + kind + "_s" + std::to_string(sc + 1) + ".csv";
+    out.add_data(bf, matrix_csv("added_at", s.dofs, s.dofs, bv),
+                 "band-mean tremor ratio for " + kind + " at " + scale_text(s, k, sc) + ": rows where added, columns DOF measured");
+    out.add_data(wf, matrix_csv("added_at", s.dofs, c.freq_names, wv),
+                 "weighted (" + c.weighted_name + ") tremor ratio for " + kind + " at " + scale_text(s, k, sc) +
+                     ": rows where added, columns frequency (Hz)");
+    m.band_files.push_back(bf);
+    m.weighted_files.push_back(wf);
+  }
+  return m;
+}
+
+/// Band-mean ratio of one joint kind: where added x measured, one panel per scale side by side.
+ReportFigure kind_band_figure(const SweepContext& c, std::size_t k, const KindHeatmaps& files) {
+  const std::string& kind = c.s.kinds[k];
+  Multiplot m;
+  m.rows = 1;
+  m.columns = static_cast<int>(c.ns);
+  m.title = "Added " + kind + ": band-mean tremor with / without (" + band_text(c.s.frequencies_hz) + ")";
+  m.left = 0.06;
+  m.right = 0.92;
+  m.bottom = 0.16;
+  m.top = 0.86;
+  m.x_spacing = 0.045;
+  RatioHeatmap h;
+  h.rows = c.n;
+  h.columns = c.n;
+  h.range = ratio_range(files.band_all, 2.0);  // a DOF's own tremor falls far: let it saturate
+  for (std::size_t sc = 0; sc < c.ns; ++sc) {
+    h.file = files.band_files[sc];
+    h.title = scale_text(c.s, k, sc);
+    h.x_label = "tremor measured at";
+    h.y_label = sc == 0 ? "added at" : "";
+    h.colour_box = sc + 1 == c.ns;
+    m.panels.push_back(ratio_panel(h));
+  }
+  Figure f{.name = "fig_sweep_band_" + kind, .width_px = static_cast<int>(120 + 430 * c.ns), .height_px = 560,
+           .body = multiplot_script(m), .data_files = files.band_files,
+           .description = "band-mean tremor ratio of added " + kind + ", where added x measured, per scale"};
+  return {f, "added " + kind + ", band-mean ratio per DOF",
+          "Added " + kind + " at each DOF (rows), in the panels' multiples of that DOF's own diagonal " + kind_symbol(kind) +
+              ": band-mean tremor at each DOF (columns) with it over without. Red: the " + kind +
+              " increases tremor there; blue: it suppresses it; the diagonal is the DOF's own tremor."};
+}
+
+/// Weighted ratio of one joint kind: where added x frequency, one panel per scale stacked.
+ReportFigure kind_weighted_figure(const SweepContext& c, std::size_t k, const KindHeatmaps& files) {
+  const std::string& kind = c.s.kinds[k];
+  Multiplot m;
+  m.rows = static_cast<int>(c.ns);
+  m.columns = 1;
+  m.title = "Added " + kind + ": " + c.weighted_name + " with / without, per frequency";
+  m.left = 0.07;
+  m.right = 0.9;
+  m.bottom = 0.06;
+  m.top = 0.93;
+  m.y_spacing = 0.07;
+  RatioHeatmap h;
+  h.rows = c.n;
+  h.columns = c.nf;
+  h.range = ratio_range(files.weighted_all);
+  h.labels = c.nf <= 24;
+  for (std::size_t sc = 0; sc < c.ns; ++sc) {
+    h.file = files.weighted_files[sc];
+    h.title = scale_text(c.s, k, sc);
+    h.x_label = sc + 1 == c.ns ? "frequency (Hz)" : "";
+    h.y_label = "added at";
+    m.panels.push_back(ratio_panel(h));
+  }
+  Figure f{.name = "fig_sweep_weighted_" + kind, .width_px = static_cast<int>(std::max<std::size_t>(900, 200 + 58 * c.nf)),
+           .height_px = static_cast<int>(120 + 300 * c.ns), .body = multiplot_script(m), .data_files = files.weighted_files,
+           .description = "weighted tremor ratio of added " + kind + ", where added x frequency, per scale"};
+  return {f, "added " + kind + ", objective-relevant ratio per frequency",
+          "Added " + kind + " at each DOF (rows): " + c.weighted_name +
+              " (the objective's DOF) with it over without, at each frequency of the band (columns), one panel "
+              "per amount. Red cells are the frequencies where that DOF is the wrong place for " + kind + "."};
+}
+
+Section joint_kind_section(const SweepContext& c, std::size_t k) {
+  Section out;
+  const KindHeatmaps files = add_kind_data(c, k, out);
+  out.add_figure(kind_band_figure(c, k, files));
+  out.add_figure(kind_weighted_figure(c, k, files));
+  return out;
+}
+
+/// heat_band_hand_mass.csv and heat_weighted_hand_mass.csv (rows: the mass); returns every ratio
+/// they hold, for the colour range.
+std::vector<double> add_hand_mass_data(const SweepContext& c, Section& out) {
+  const SweepResult& s = c.s;
+  const std::size_t k = *c.hand_kind;
+  std::vector<std::string> rows;
+  std::vector<std::vector<double>> bv, wv;
+  std::vector<double> all;
+  for (std::size_t sc = 0; sc < c.ns; ++sc) {
+    rows.push_back(sig(s.amounts[k][0][sc]) + " kg");
+    bv.push_back(c.sum.band_ratio[k][0][sc]);
+    wv.push_back(c.sum.weighted_ratio[k][0][sc]);
+    all.insert(all.end(), bv.back().begin(), bv.back().end());
+    all.insert(all.end(), wv.back().begin(), wv.back().end());
+  }
+  out.add_data("heat_band_hand_mass.csv", matrix_csv("mass", rows, s.dofs, bv),
+               "band-mean tremor ratio for the hand mass: rows the mass, columns DOF measured");
+  out.add_data("heat_weighted_hand_mass.csv", matrix_csv("mass", rows, c.freq_names, wv),
+               "weighted (" + c.weighted_name + ") tremor ratio for the hand mass: rows the mass, columns frequency (Hz)");
+  return all;
+}
+
+/// The hand mass: band-mean ratio per DOF (top) and weighted ratio per frequency (bottom).
+ReportFigure hand_mass_figure(const SweepContext& c, const std::vector<double>& all) {
+  Multiplot m;
+  m.rows = 2;
+  m.columns = 1;
+  m.title = "Hand mass (radius of gyration " + sig(c.problem.sweep.radius_of_gyration_m * 1000) + " mm): tremor with / without";
+  m.left = 0.09;
+  m.right = 0.9;
+  m.bottom = 0.1;
+  m.top = 0.88;
+  m.y_spacing = 0.16;
+  RatioHeatmap h;
+  h.range = ratio_range(all, 2.0);
+  h.rows = c.ns;
+  h.file = "heat_band_hand_mass.csv";
+  h.columns = c.n;
+  h.title = "band-mean tremor per DOF";
+  h.x_label = "tremor measured at";
+  h.y_label = "mass";
+  m.panels.push_back(ratio_panel(h));
+  h.file = "heat_weighted_hand_mass.csv";
+  h.columns = c.nf;
+  h.labels = c.nf <= 24;
+  h.title = c.weighted_name + " per frequency";
+  h.x_label = "frequency (Hz)";
+  m.panels.push_back(ratio_panel(h));
+  Figure f{.name = "fig_sweep_hand_mass", .width_px = static_cast<int>(std::max<std::size_t>(900, 200 + 58 * c.nf)),
+           .height_px = static_cast<int>(200 + 2 * (90 + 40 * c.ns)), .body = multiplot_script(m),
+           .data_files = {"heat_band_hand_mass.csv", "heat_weighted_hand_mass.csv"},
+           .description = "tremor ratio of a hand mass"};
+  return {f, "hand mass",
+          "A mass held in the hand (rows: its size): band-mean tremor at each DOF (top) and " + c.weighted_name +
+              " at each frequency (bottom), with it over without."};
+}
+
+Section hand_mass_section(const SweepContext& c) {
+  Section out;
+  const std::vector<double> all = add_hand_mass_data(c, out);
+  out.add_figure(hand_mass_figure(c, all));
+  return out;
+}
+
+/// Every data file and figure, in the order of the files list and of the figure numbers.
+std::vector<Section> sweep_sections(const SweepContext& c) {
+  std::vector<Section> sections{sweep_data_section(c)};
+  if (!c.joint_kinds.empty()) sections.push_back(objective_overview_section(c));
+  for (std::size_t k : c.joint_kinds) sections.push_back(joint_kind_section(c, k));
+  if (c.hand_kind) sections.push_back(hand_mass_section(c));
+  return sections;
+}
+
+// ---- report.md ----------------------------------------------------------------------------------
+
+/// The title, the problem, what was computed and the objective.
+std::string intro_markdown(const SweepContext& c) {
+  const SweepResult& s = c.s;
+  const InterventionProblem& problem = c.problem;
+  std::ostringstream md;
+  md << "# Where adding inertia, damping or stiffness helps and where it hurts: " << problem.name << "\n\n";
+  md << "Model **" << problem.model.name << "** (" << problem.model_path << "), problem " << problem.path << ". Written by `tremor sweep`.\n\n";
+  if (!problem.description.empty()) md << problem.description << "\n\n";
+  md << "**What was computed.** Each addition is made on its own";
+  if (!c.joint_kinds.empty()) {
+    std::vector<std::string> scales;
+    for (double x : s.scales) scales.push_back(format_number(x, 6));
+    md << ": inertia, damping and stiffness at one DOF at a time, in amounts of " << join_and(scales)
+       << " times that DOF's own diagonal value of I, D or K";
+  }
+  if (c.hand_kind) {
+    std::vector<std::string> masses;
+    for (std::size_t sc = 0; sc < c.ns; ++sc) masses.push_back(sig(s.amounts[*c.hand_kind][0][sc]) + " kg");
+    md << "; a mass held in the hand of " << join_and(masses) << " (the same multiples of " << sig(problem.sweep.reference_mass_kg)
+       << " kg; radius of gyration " << sig(problem.sweep.radius_of_gyration_m * 1000) << " mm)";
+  }
+  md << ". For each, the tremor at every DOF and frequency of " << band_text(s.frequencies_hz)
+     << " is divided by the tremor without it: a **ratio above 1 means the addition increases tremor** (red in the figures), "
+        "below 1 that it suppresses it (blue).\n\n";
+  md << "**Objective:** " << objective_text(problem.objective, problem.model.muscle_names()) << "; baseline "
+     << sig(s.baseline_objective, 4) << " " << unit_of(problem.objective) << ". The *weighted ratio* is " << c.weighted_name
+     << " with over without at one frequency, the objective-relevant tremor.\n\n";
+  return md.str();
+}
+
+std::string principles_markdown(const SweepContext& c) {
+  std::ostringstream md;
+  md << "## Principles 5 and 6\n\n";
+  for (const auto& p : principle_texts(c.st))
+    md << "- **Principle " << p.id << "** (" << p.statement << ") — " << (p.holds ? "**holds** in this model" : "**does not hold** here")
+       << ": " << p.evidence << ".\n";
+  md << "\n";
+  return md.str();
+}
+
+/// One kind's row of the extremes table: its lowest and highest objective ratio and weighted
+/// ratio over every place and scale (the weighted ones with their frequency).
+std::vector<std::string> kind_extremes_row(const SweepContext& c, std::size_t k) {
+  const SweepResult& s = c.s;
+  Cell lo{}, hi{}, wlo{}, whi{};
+  bool first = true;
+  for (std::size_t w = 0; w < s.where[k].size(); ++w)
+    for (std::size_t sc = 0; sc < c.ns; ++sc) {
+      const double o = s.objective_ratio[k][w][sc];
+      const auto& v = c.sum.weighted_ratio[k][w][sc];
+      const auto mx = std::max_element(v.begin(), v.end()), mn = std::min_element(v.begin(), v.end());
+      const Cell cell{k, w, sc, 0, o, o};
+      if (first || o < lo.objective_ratio) lo = cell;
+      if (first || o > hi.objective_ratio) hi = cell;
+      if (first || *mx > whi.weighted_ratio) whi = {k, w, sc, static_cast<std::size_t>(mx - v.begin()), o, *mx};
+      if (first || *mn < wlo.weighted_ratio) wlo = {k, w, sc, static_cast<std::size_t>(mn - v.begin()), o, *mn};
+      first = false;
+    }
+  auto where = [&](const Cell& cell) {
+    return (s.kinds[k] == "hand_mass" ? sig(s.amounts[k][0][cell.scale]) + " kg"
+                                      : s.where[k][cell.where] + " ×" + format_number(s.scales[cell.scale], 6));
+  };
+  return {s.kinds[k], ratio_text(lo.objective_ratio) + " (" + where(lo) + ")", ratio_text(hi.objective_ratio) + " (" + where(hi) + ")",
+          ratio_text(wlo.weighted_ratio) + " (" + where(wlo) + ", " + hz(s.frequencies_hz[wlo.frequency]) + " Hz)",
+          ratio_text(whi.weighted_ratio) + " (" + where(whi) + ", " + hz(s.frequencies_hz[whi.frequency]) + " Hz)"};
+}
+
+std::string extremes_markdown(const SweepContext& c) {
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t k = 0; k < c.nk; ++k) rows.push_back(kind_extremes_row(c, k));
+  return "Extremes per kind (the place and multiple in brackets):\n\n" +
+         md_table({"kind", "lowest objective ratio", "highest objective ratio", "lowest weighted ratio", "highest weighted ratio"}, rows) +
+         "\n";
+}
+
+/// The table rows of the first `count` cells.
+std::vector<std::vector<std::string>> cell_rows(const SweepResult& s, const std::vector<Cell>& cells, std::size_t count) {
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < cells.size() && i < count; ++i) {
+    const Cell& c = cells[i];
+    rows.push_back({s.kinds[c.kind], s.where[c.kind][c.where], format_number(s.scales[c.scale], 6),
+                    sig(s.amounts[c.kind][c.where][c.scale]) + " " + kind_unit(s.kinds[c.kind]), ratio_text(c.weighted_ratio),
+                    hz(s.frequencies_hz[c.frequency]), ratio_text(c.objective_ratio)});
+  }
+  return rows;
+}
+
+/// The cells that raise the objective-relevant tremor most, and those that lower it most.
+std::string cells_markdown(const SweepContext& c) {
+  const std::vector<Cell>& up = c.st.increases;
+  const std::vector<Cell>& down = c.st.decreases;
+  const std::vector<std::string> cell_header{"kind", "added at", "scale", "amount", "weighted ratio", "at (Hz)", "objective ratio"};
+  std::ostringstream md;
+  md << "### Where an addition increases the objective-relevant tremor (largest first, " << up.size() << " cells in all)\n\n";
+  if (up.empty()) md << "Nowhere: every addition lowers or keeps the weighted tremor at every frequency.\n\n";
+  else md << md_table(cell_header, cell_rows(c.s, up, 12)) << "\n";
+  md << "### Where it suppresses it most (smallest first, " << down.size() << " cells in all)\n\n";
+  if (down.empty()) md << "Nowhere.\n\n";
+  else md << md_table(cell_header, cell_rows(c.s, down, 8)) << "\n";
+  md << "Every cell is listed in sweep.json (`increases`, `decreases`).\n\n";
+  return md.str();
+}
+
+/// The objective ratio of every addition: rows the DOF where added, columns kind and scale.
+std::string objective_table_markdown(const SweepContext& c) {
+  const SweepResult& s = c.s;
+  std::vector<std::string> header{"added at"};
+  for (std::size_t k = 0; k < c.nk; ++k)
+    for (std::size_t sc = 0; sc < c.ns; ++sc) header.push_back(s.kinds[k] + " ×" + format_number(s.scales[sc], 6));
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t w = 0; w < c.n; ++w) {
+    std::vector<std::string> row{s.dofs[w]};
+    for (std::size_t k = 0; k < c.nk; ++k)
+      for (std::size_t sc = 0; sc < c.ns; ++sc) {
+        if (s.kinds[k] == "hand_mass") {
+          row.push_back(w == 0 ? ratio_text(s.objective_ratio[k][0][sc]) + " (hand)" : "");
+          continue;
+        }
+        const double v = s.objective_ratio[k][w][sc];
+        const std::string t = ratio_text(v);
+        row.push_back(v > 1 + sweep_ratio_tolerance ? "**" + t + "**" : t);
+      }
+    rows.push_back(std::move(row));
+  }
+  std::ostringstream md;
+  md << "## Objective ratio of every addition\n\n";
+  md << "Objective with / without (bold: above 1, the addition increases tremor";
+  if (c.hand_kind) md << "; the hand mass is not at a DOF and is shown once";
+  md << "):\n\n" << md_table(header, rows) << "\n";
+  return md.str();
+}
+
+std::string heatmaps_reading() {
+  return "## How to read the heatmaps\n\n"
+         "Every cell is a ratio of tremor amplitudes, with the element over without, on a logarithmic colour scale "
+         "symmetric about 1: white is no change, red an increase, blue a decrease; the colour bar gives the range "
+         "(values beyond it take the end colour) and each cell's value is printed in it where there is room. In a "
+         "band-mean heatmap the row is the DOF where the element is added and the column the DOF where tremor is measured, "
+         "so an off-diagonal red cell is tremor pushed into another joint. In a per-frequency heatmap the columns are "
+         "frequencies: a red patch at the low end of the band and blue at the high end means the addition moved a "
+         "resonance into the band.\n\n";
+}
+
 }  // namespace
 
 std::string sweep_json(const SweepStudy& st, const InterventionProblem& problem) {
@@ -119,333 +532,23 @@ std::string sweep_json(const SweepStudy& st, const InterventionProblem& problem)
 
 void write_sweep_report(const SweepStudy& st, const InterventionProblem& problem, const ResultsFolder& folder,
                         const InterventionReportOptions& options) {
-  const SweepResult& s = st.sweep;
   std::string gnuplot_text;
+  // Fail before writing anything when figures are wanted and gnuplot cannot run.
   if (options.plots) gnuplot_text = gnuplot_version(options.gnuplot);
   folder.write("sweep.json", sweep_json(st, problem));
-  const SweepSummary& sum = st.summary;
-  const std::size_t nk = s.kinds.size(), ns = s.scales.size(), nf = s.frequencies_hz.size(), n = s.dofs.size();
-  std::vector<std::string> freq_names;
-  for (double f : s.frequencies_hz) freq_names.push_back(hz(f));
-  const std::string weighted_name = "tremor at " + join_and(sum.weighted_dofs);
+  const SweepContext c = make_context(st, problem);
+  const std::vector<Section> sections = sweep_sections(c);
+  write_data(folder, sections);
+  const std::vector<std::string> figure_files = render_section_figures(sections, folder, options.gnuplot, options.plots);
+  const FigureNumbers numbers(sections);
 
-  std::vector<DataFile> data;
-  {
-    std::vector<std::vector<std::string>> rows, orows;
-    for (std::size_t k = 0; k < nk; ++k)
-      for (std::size_t w = 0; w < s.where[k].size(); ++w)
-        for (std::size_t sc = 0; sc < ns; ++sc) {
-          const std::string amount = format_number(s.amounts[k][w][sc]);
-          orows.push_back({s.kinds[k], s.where[k][w], format_number(s.scales[sc]), amount, format_number(s.objective_ratio[k][w][sc])});
-          for (std::size_t f = 0; f < nf; ++f)
-            for (std::size_t d = 0; d < n; ++d)
-              rows.push_back({s.kinds[k], s.where[k][w], format_number(s.scales[sc]), amount, format_number(s.frequencies_hz[f]), s.dofs[d],
-                              format_number(s.tremor_ratio[k][w][sc][f][d])});
-        }
-    data.push_back({"sweep_tremor_ratio.csv",
-                    csv_table({"kind", "where", "scale", "amount", "frequency_hz", "dof_measured", "ratio"}, rows),
-                    "tremor with / without for every kind, place, scale, frequency and measured DOF (amount in the kind's unit)"});
-    data.push_back({"sweep_objective_ratio.csv", csv_table({"kind", "where", "scale", "amount", "objective_ratio"}, orows),
-                    "the objective with / without for every kind, place and scale"});
-  }
-
-  std::vector<ReportFigure> figures;
-  // Overview: objective ratio, DOF where added x (kind, scale), for the joint kinds.
-  std::vector<std::size_t> joint_kinds;
-  std::optional<std::size_t> hand_kind;
-  for (std::size_t k = 0; k < nk; ++k) {
-    if (s.kinds[k] == "hand_mass") hand_kind = k;
-    else joint_kinds.push_back(k);
-  }
-  if (!joint_kinds.empty()) {
-    std::vector<std::string> cols;
-    for (std::size_t k : joint_kinds)
-      for (std::size_t sc = 0; sc < ns; ++sc) cols.push_back(s.kinds[k] + " x" + format_number(s.scales[sc], 6));
-    std::vector<std::vector<double>> values(n);
-    std::vector<double> all;
-    for (std::size_t w = 0; w < n; ++w)
-      for (std::size_t k : joint_kinds)
-        for (std::size_t sc = 0; sc < ns; ++sc) {
-          values[w].push_back(s.objective_ratio[k][w][sc]);
-          all.push_back(s.objective_ratio[k][w][sc]);
-        }
-    data.push_back({"heat_objective.csv", matrix_csv("added_at", s.dofs, cols, values),
-                    "objective ratio: rows the DOF where the element is added, columns kind and scale"});
-    RatioHeatmap h;
-    h.file = "heat_objective.csv";
-    h.rows = n;
-    h.columns = cols.size();
-    h.range = ratio_range(all);
-    h.title = "Objective with / without: red = tremor increases, blue = decreases";
-    h.x_label = "kind and amount (multiple of the DOF's own diagonal value)";
-    h.y_label = "added at";
-    Panel p = ratio_panel(h);
-    p.settings += "set lmargin 9\nset rmargin 14\nset bmargin 8\n";
-    Figure f{.name = "fig_sweep_objective", .width_px = static_cast<int>(260 + 80 * cols.size()),
-             .height_px = static_cast<int>(260 + 48 * n), .body = panel_script(p), .data_files = {h.file},
-             .description = "objective ratio of every kind, place and scale"};
-    figures.push_back({f, "objective ratio overview",
-                       "The objective (" + weighted_name + ", aggregated over frequency) with the element added over without, for "
-                       "each DOF where it is added (rows) and each kind and amount (columns). Red cells are where adding it "
-                       "increases tremor (principles 5 and 6: the wrong DOF), blue cells where it suppresses tremor; the colour "
-                       "scale is logarithmic and symmetric about 1 (white)."});
-  }
-  for (std::size_t k : joint_kinds) {
-    const std::string& kind = s.kinds[k];
-    // Band-mean ratio: where added x measured, one panel per scale.
-    std::vector<std::string> band_files, weighted_files;
-    std::vector<double> band_all, weighted_all;
-    for (std::size_t sc = 0; sc < ns; ++sc) {
-      std::vector<std::vector<double>> bv(n), wv(n);
-      for (std::size_t w = 0; w < n; ++w) {
-        bv[w] = sum.band_ratio[k][w][sc];
-        wv[w] = sum.weighted_ratio[k][w][sc];
-        band_all.insert(band_all.end(), bv[w].begin(), bv[w].end());
-        weighted_all.insert(weighted_all.end(), wv[w].begin(), wv[w].end());
-      }
-      const std::string bf = "heat_band_" + kind + "_s" + std::to_string(sc + 1) + ".csv";
-      const std::string wf = "heat_weighted_" + kind + "_s" + std::to_string(sc + 1) + ".csv";
-      data.push_back({bf, matrix_csv("added_at", s.dofs, s.dofs, bv),
-                      "band-mean tremor ratio for " + kind + " at " + scale_text(s, k, sc) + ": rows where added, columns DOF measured"});
-      data.push_back({wf, matrix_csv("added_at", s.dofs, freq_names, wv),
-                      "weighted (" + weighted_name + ") tremor ratio for " + kind + " at " + scale_text(s, k, sc) +
-                          ": rows where added, columns frequency (Hz)"});
-      band_files.push_back(bf);
-      weighted_files.push_back(wf);
-    }
-    {
-      Multiplot m;
-      m.rows = 1;
-      m.columns = static_cast<int>(ns);
-      m.title = "Added " + kind + ": band-mean tremor with / without (" + band_text(s.frequencies_hz) + ")";
-      m.left = 0.06;
-      m.right = 0.92;
-      m.bottom = 0.16;
-      m.top = 0.86;
-      m.x_spacing = 0.045;
-      RatioHeatmap h;
-      h.rows = n;
-      h.columns = n;
-      h.range = ratio_range(band_all, 2.0);  // a DOF's own tremor falls far: let it saturate
-      for (std::size_t sc = 0; sc < ns; ++sc) {
-        h.file = band_files[sc];
-        h.title = scale_text(s, k, sc);
-        h.x_label = "tremor measured at";
-        h.y_label = sc == 0 ? "added at" : "";
-        h.colour_box = sc + 1 == ns;
-        m.panels.push_back(ratio_panel(h));
-      }
-      Figure f{.name = "fig_sweep_band_" + kind, .width_px = static_cast<int>(120 + 430 * ns), .height_px = 560,
-               .body = multiplot_script(m), .data_files = band_files,
-               .description = "band-mean tremor ratio of added " + kind + ", where added x measured, per scale"};
-      figures.push_back({f, "added " + kind + ", band-mean ratio per DOF",
-                         "Added " + kind + " at each DOF (rows), in the panels' multiples of that DOF's own diagonal " + kind_symbol(kind) +
-                             ": band-mean tremor at each DOF (columns) with it over without. Red: the " + kind +
-                             " increases tremor there; blue: it suppresses it; the diagonal is the DOF's own tremor."});
-    }
-    {
-      Multiplot m;
-      m.rows = static_cast<int>(ns);
-      m.columns = 1;
-      m.title = "Added " + kind + ": " + weighted_name + " with / without, per frequency";
-      m.left = 0.07;
-      m.right = 0.9;
-      m.bottom = 0.06;
-      m.top = 0.93;
-      m.y_spacing = 0.07;
-      RatioHeatmap h;
-      h.rows = n;
-      h.columns = nf;
-      h.range = ratio_range(weighted_all);
-      h.labels = nf <= 24;
-      for (std::size_t sc = 0; sc < ns; ++sc) {
-        h.file = weighted_files[sc];
-        h.title = scale_text(s, k, sc);
-        h.x_label = sc + 1 == ns ? "frequency (Hz)" : "";
-        h.y_label = "added at";
-        m.panels.push_back(ratio_panel(h));
-      }
-      Figure f{.name = "fig_sweep_weighted_" + kind,
-               .width_px = static_cast<int>(std::max<std::size_t>(900, 200 + 58 * nf)),
-               .height_px = static_cast<int>(120 + 300 * ns), .body = multiplot_script(m), .data_files = weighted_files,
-               .description = "weighted tremor ratio of added " + kind + ", where added x frequency, per scale"};
-      figures.push_back({f, "added " + kind + ", objective-relevant ratio per frequency",
-                         "Added " + kind + " at each DOF (rows): " + weighted_name +
-                             " (the objective's DOF) with it over without, at each frequency of the band (columns), one panel "
-                             "per amount. Red cells are the frequencies where that DOF is the wrong place for " + kind + "."});
-    }
-  }
-  if (hand_kind) {
-    const std::size_t k = *hand_kind;
-    std::vector<std::string> rows;
-    std::vector<std::vector<double>> bv, wv;
-    std::vector<double> all;
-    for (std::size_t sc = 0; sc < ns; ++sc) {
-      rows.push_back(sig(s.amounts[k][0][sc]) + " kg");
-      bv.push_back(sum.band_ratio[k][0][sc]);
-      wv.push_back(sum.weighted_ratio[k][0][sc]);
-      all.insert(all.end(), bv.back().begin(), bv.back().end());
-      all.insert(all.end(), wv.back().begin(), wv.back().end());
-    }
-    data.push_back({"heat_band_hand_mass.csv", matrix_csv("mass", rows, s.dofs, bv),
-                    "band-mean tremor ratio for the hand mass: rows the mass, columns DOF measured"});
-    data.push_back({"heat_weighted_hand_mass.csv", matrix_csv("mass", rows, freq_names, wv),
-                    "weighted (" + weighted_name + ") tremor ratio for the hand mass: rows the mass, columns frequency (Hz)"});
-    Multiplot m;
-    m.rows = 2;
-    m.columns = 1;
-    m.title = "Hand mass (radius of gyration " + sig(problem.sweep.radius_of_gyration_m * 1000) + " mm): tremor with / without";
-    m.left = 0.09;
-    m.right = 0.9;
-    m.bottom = 0.1;
-    m.top = 0.88;
-    m.y_spacing = 0.16;
-    RatioHeatmap h;
-    h.range = ratio_range(all, 2.0);
-    h.rows = ns;
-    h.file = "heat_band_hand_mass.csv";
-    h.columns = n;
-    h.title = "band-mean tremor per DOF";
-    h.x_label = "tremor measured at";
-    h.y_label = "mass";
-    m.panels.push_back(ratio_panel(h));
-    h.file = "heat_weighted_hand_mass.csv";
-    h.columns = nf;
-    h.labels = nf <= 24;
-    h.title = weighted_name + " per frequency";
-    h.x_label = "frequency (Hz)";
-    m.panels.push_back(ratio_panel(h));
-    Figure f{.name = "fig_sweep_hand_mass", .width_px = static_cast<int>(std::max<std::size_t>(900, 200 + 58 * nf)),
-             .height_px = static_cast<int>(200 + 2 * (90 + 40 * ns)), .body = multiplot_script(m),
-             .data_files = {"heat_band_hand_mass.csv", "heat_weighted_hand_mass.csv"},
-             .description = "tremor ratio of a hand mass"};
-    figures.push_back({f, "hand mass",
-                       "A mass held in the hand (rows: its size): band-mean tremor at each DOF (top) and " + weighted_name +
-                           " at each frequency (bottom), with it over without."});
-  }
-  for (const auto& d : data) folder.write(d.name, d.content);
-  std::vector<std::string> figure_files;
-  render_all(figures, folder, options, figure_files);
-
-  // report.md
-  const std::vector<PrincipleText> principles = principle_texts(st);
-  const std::vector<Cell>& up = st.increases;
-  const std::vector<Cell>& down = st.decreases;
-  std::ostringstream md;
-  md << "# Where adding inertia, damping or stiffness helps and where it hurts: " << problem.name << "\n\n";
-  md << "Model **" << problem.model.name << "** (" << problem.model_path << "), problem " << problem.path << ". Written by `tremor sweep`.\n\n";
-  if (!problem.description.empty()) md << problem.description << "\n\n";
-  md << "**What was computed.** Each addition is made on its own";
-  if (!joint_kinds.empty())
-    md << ": inertia, damping and stiffness at one DOF at a time, in amounts of " << join_and([&] {
-      std::vector<std::string> v;
-      for (double x : s.scales) v.push_back(format_number(x, 6));
-      return v;
-    }()) << " times that DOF's own diagonal value of I, D or K";
-  if (hand_kind)
-    md << "; a mass held in the hand of " << join_and([&] {
-      std::vector<std::string> v;
-      for (std::size_t sc = 0; sc < ns; ++sc) v.push_back(sig(s.amounts[*hand_kind][0][sc]) + " kg");
-      return v;
-    }()) << " (the same multiples of " << sig(problem.sweep.reference_mass_kg) << " kg; radius of gyration "
-       << sig(problem.sweep.radius_of_gyration_m * 1000) << " mm)";
-  md << ". For each, the tremor at every DOF and frequency of " << band_text(s.frequencies_hz)
-     << " is divided by the tremor without it: a **ratio above 1 means the addition increases tremor** (red in the figures), "
-        "below 1 that it suppresses it (blue).\n\n";
-  md << "**Objective:** " << objective_text(problem.objective, problem.model.muscle_names()) << "; baseline "
-     << sig(s.baseline_objective, 4) << " " << unit_of(problem.objective) << ". The *weighted ratio* is " << weighted_name
-     << " with over without at one frequency, the objective-relevant tremor.\n\n";
-
-  md << "## Principles 5 and 6\n\n";
-  for (const auto& p : principles)
-    md << "- **Principle " << p.id << "** (" << p.statement << ") — " << (p.holds ? "**holds** in this model" : "**does not hold** here")
-       << ": " << p.evidence << ".\n";
-  md << "\n";
-  {
-    // Per kind: extremes of the objective ratio and of the weighted ratio.
-    std::vector<std::vector<std::string>> rows;
-    for (std::size_t k = 0; k < nk; ++k) {
-      Cell lo{}, hi{}, wlo{}, whi{};
-      bool first = true;
-      for (std::size_t w = 0; w < s.where[k].size(); ++w)
-        for (std::size_t sc = 0; sc < ns; ++sc) {
-          const double o = s.objective_ratio[k][w][sc];
-          const auto& v = sum.weighted_ratio[k][w][sc];
-          const auto mx = std::max_element(v.begin(), v.end()), mn = std::min_element(v.begin(), v.end());
-          const Cell c{k, w, sc, 0, o, o};
-          if (first || o < lo.objective_ratio) lo = c;
-          if (first || o > hi.objective_ratio) hi = c;
-          if (first || *mx > whi.weighted_ratio) whi = {k, w, sc, static_cast<std::size_t>(mx - v.begin()), o, *mx};
-          if (first || *mn < wlo.weighted_ratio) wlo = {k, w, sc, static_cast<std::size_t>(mn - v.begin()), o, *mn};
-          first = false;
-        }
-      auto where = [&](const Cell& c) {
-        return (s.kinds[k] == "hand_mass" ? sig(s.amounts[k][0][c.scale]) + " kg" : s.where[k][c.where] + " ×" + format_number(s.scales[c.scale], 6));
-      };
-      rows.push_back({s.kinds[k], ratio_text(lo.objective_ratio) + " (" + where(lo) + ")", ratio_text(hi.objective_ratio) + " (" + where(hi) + ")",
-                      ratio_text(wlo.weighted_ratio) + " (" + where(wlo) + ", " + hz(s.frequencies_hz[wlo.frequency]) + " Hz)",
-                      ratio_text(whi.weighted_ratio) + " (" + where(whi) + ", " + hz(s.frequencies_hz[whi.frequency]) + " Hz)"});
-    }
-    md << "Extremes per kind (the place and multiple in brackets):\n\n";
-    md << md_table({"kind", "lowest objective ratio", "highest objective ratio", "lowest weighted ratio", "highest weighted ratio"}, rows)
-       << "\n";
-  }
-  auto cell_rows = [&](const std::vector<Cell>& cells, std::size_t count) {
-    std::vector<std::vector<std::string>> rows;
-    for (std::size_t i = 0; i < cells.size() && i < count; ++i) {
-      const Cell& c = cells[i];
-      rows.push_back({s.kinds[c.kind], s.where[c.kind][c.where], format_number(s.scales[c.scale], 6),
-                      sig(s.amounts[c.kind][c.where][c.scale]) + " " + kind_unit(s.kinds[c.kind]), ratio_text(c.weighted_ratio),
-                      hz(s.frequencies_hz[c.frequency]), ratio_text(c.objective_ratio)});
-    }
-    return rows;
-  };
-  const std::vector<std::string> cell_header{"kind", "added at", "scale", "amount", "weighted ratio", "at (Hz)", "objective ratio"};
-  md << "### Where an addition increases the objective-relevant tremor (largest first, " << up.size() << " cells in all)\n\n";
-  if (up.empty()) md << "Nowhere: every addition lowers or keeps the weighted tremor at every frequency.\n\n";
-  else md << md_table(cell_header, cell_rows(up, 12)) << "\n";
-  md << "### Where it suppresses it most (smallest first, " << down.size() << " cells in all)\n\n";
-  if (down.empty()) md << "Nowhere.\n\n";
-  else md << md_table(cell_header, cell_rows(down, 8)) << "\n";
-  md << "Every cell is listed in sweep.json (`increases`, `decreases`).\n\n";
-
-  md << "## Objective ratio of every addition\n\n";
-  {
-    std::vector<std::string> header{"added at"};
-    for (std::size_t k = 0; k < nk; ++k)
-      for (std::size_t sc = 0; sc < ns; ++sc) header.push_back(s.kinds[k] + " ×" + format_number(s.scales[sc], 6));
-    std::vector<std::vector<std::string>> rows;
-    for (std::size_t w = 0; w < n; ++w) {
-      std::vector<std::string> row{s.dofs[w]};
-      for (std::size_t k = 0; k < nk; ++k)
-        for (std::size_t sc = 0; sc < ns; ++sc) {
-          if (s.kinds[k] == "hand_mass") {
-            row.push_back(w == 0 ? ratio_text(s.objective_ratio[k][0][sc]) + " (hand)" : "");
-            continue;
-          }
-          const double v = s.objective_ratio[k][w][sc];
-          const std::string t = ratio_text(v);
-          row.push_back(v > 1 + sweep_ratio_tolerance ? "**" + t + "**" : t);
-        }
-      rows.push_back(std::move(row));
-    }
-    md << "Objective with / without (bold: above 1, the addition increases tremor";
-    if (hand_kind) md << "; the hand mass is not at a DOF and is shown once";
-    md << "):\n\n" << md_table(header, rows) << "\n";
-  }
+  std::string md = intro_markdown(c) + principles_markdown(c) + extremes_markdown(c) + cells_markdown(c) + objective_table_markdown(c);
   int number = 0;
-  for (const auto& f : figures) md << figure_markdown(f, ++number, options.plots);
-  md << "## How to read the heatmaps\n\n"
-        "Every cell is a ratio of tremor amplitudes, with the element over without, on a logarithmic colour scale "
-        "symmetric about 1: white is no change, red an increase, blue a decrease; the colour bar gives the range "
-        "(values beyond it take the end colour) and each cell's value is printed in it where there is room. In a "
-        "band-mean heatmap the row is the DOF where the element is added and the column the DOF where tremor is measured, "
-        "so an off-diagonal red cell is tremor pushed into another joint. In a per-frequency heatmap the columns are "
-        "frequencies: a red patch at the low end of the band and blue at the high end means the addition moved a "
-        "resonance into the band.\n\n";
-  md << files_section("sweep.json", "every ratio of the sweep (format tremor-sweep-result/1)", data, figure_files, options.plots,
-                      gnuplot_text);
-  folder.write("report.md", md.str());
+  for (const auto& section : sections) md += blocks_markdown(section, numbers, number, options.plots);
+  md += heatmaps_reading();
+  md += "## Files in this folder\n\n" + files_markdown("sweep.json", "every ratio of the sweep (format tremor-sweep-result/1)", sections,
+                                                      figure_files, options.plots, gnuplot_text);
+  folder.write("report.md", md);
 }
 
 }  // namespace tremor

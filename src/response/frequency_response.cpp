@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <cstring>
+#include <new>
 #include <stdexcept>
 #include <utility>
 
@@ -41,13 +41,30 @@ std::vector<std::string> input_names(const LimbModel& model, Submodel submodel) 
   return submodel == Submodel::impedance ? model.dof_names : model.muscle_names();
 }
 
+namespace {
+
+// (1 + j w t1)(1 + j w t2), the denominator of G1: the muscle's two first-order activation lags.
+// excitation_gains() divides C by it and activation_dynamics() divides 1, both in std::complex
+// arithmetic, so that C h and G1 agree to rounding (the kernel's own G1 is formed lane-wise).
+Complex activation_lags(const Muscle& mu, double omega) {
+  return Complex(1.0, omega * mu.t1_s) * Complex(1.0, omega * mu.t2_s);
+}
+
+}  // namespace
+
 Eigen::VectorXcd excitation_gains(const LimbModel& model, double omega) {
   Eigen::VectorXcd g(model.muscle_count());
   for (Eigen::Index k = 0; k < g.size(); ++k) {
     const Muscle& mu = model.muscles[static_cast<std::size_t>(k)];
-    g(k) = mu.peak_force_n / (Complex(1.0, omega * mu.t1_s) * Complex(1.0, omega * mu.t2_s));
+    g(k) = mu.peak_force_n / activation_lags(mu, omega);
   }
   return g;
+}
+
+Eigen::VectorXcd activation_dynamics(const LimbModel& model, double omega) {
+  Eigen::VectorXcd h(model.muscle_count());
+  for (Eigen::Index k = 0; k < h.size(); ++k) h(k) = 1.0 / activation_lags(model.muscles[static_cast<std::size_t>(k)], omega);
+  return h;
 }
 
 Eigen::MatrixXcd dynamic_stiffness(const LimbModel& model, double omega) {
@@ -71,8 +88,8 @@ Eigen::MatrixXcd dynamic_stiffness(const LimbModel& model, double omega) {
 // the point redone by the searching kernel. Along a frequency sweep the order rarely changes.
 // Either way the pivots satisfy partial pivoting on the current Z.
 //
-// The model's matrices are laid out once per workspace; every call compares them with the model
-// it is given (all 252 numbers, exactly) and lays them out again if they differ.
+// The model's matrices are laid out once, when the workspace is constructed or bound to a model;
+// an evaluation reads only that layout (no comparison with the model, which it does not see).
 
 namespace {
 
@@ -92,7 +109,7 @@ TREMOR_ALWAYS_INLINE Complex reciprocal(double re, double im) {
 constexpr int block_lanes = 8;  // doubles per block, whatever the vector width
 
 // Everything one evaluation reads and writes; block-structured arrays are given as double*, in the
-// layouts of ResponseWorkspace's members.
+// layouts of ResponseWorkspace::Impl's members.
 struct KernelArguments {
   int n = 0;           // DOFs
   int columns = 0;     // columns of B
@@ -116,15 +133,9 @@ struct KernelArguments {
   bool* upper_by_columns = nullptr;    // out: whether `rows` holds U by columns (else by rows)
   double* pivot_inverse = nullptr;     // out: 2 n
   Complex* out = nullptr;              // out: the n x columns solution, column-major
-  const Muscle* muscle_list = nullptr;  // the model's muscles, compared with `muscles`
-  int muscle_count = 0;
-  // The model's K, I, D, M against the ones the layout was made from (same shapes, checked before).
-  const double* seen[4] = {};
-  const double* now[4] = {};
-  int counts[4] = {};
 };
 
-enum class Outcome { done, layout_stale, pivots_changed };
+enum class Outcome { done, pivots_changed };
 
 // G1 = C / ((1 + j w t1)(1 + j w t2)), with (1 + j x)(1 + j y) = (1 - x y) + j (x + y), into the
 // blocks a.gains (real `count` doubles, then imaginary) and as the first a.columns complex numbers
@@ -146,74 +157,6 @@ TREMOR_ALWAYS_INLINE void excitation_gains_with(const KernelArguments& a, int co
     g[2 * col] = a.gains[col];
     g[2 * col + 1] = a.gains[count + col];
   }
-}
-
-#if defined(__GNUC__)
-// Vectors of 64-bit integers as wide as V.
-template <class V>
-struct BitsOf;
-typedef std::uint64_t Bits2 __attribute__((vector_size(16)));
-typedef std::uint64_t Bits4 __attribute__((vector_size(32)));
-typedef std::uint64_t Bits8 __attribute__((vector_size(64)));
-template <>
-struct BitsOf<Vector2> {
-  using type = Bits2;
-};
-template <>
-struct BitsOf<Vector4> {
-  using type = Bits4;
-};
-template <>
-struct BitsOf<Vector8> {
-  using type = Bits8;
-};
-#endif
-
-// Whether seen[m][0, count[m]) and now[m][0, count[m]) hold the same bits for the 4 matrices m
-// (K, I, D, M): an exact test, as integer operations (cheaper than floating-point comparisons),
-// into one accumulator reduced once.
-template <class V>
-TREMOR_ALWAYS_INLINE bool same_matrices_with(const double* const* seen, const double* const* now, const int* count) {
-  constexpr int W = VectorWidth<V>::value;
-  std::uint64_t differ = 0;
-#if defined(__GNUC__)
-  if constexpr (W > 1) {
-    using Bits = typename BitsOf<V>::type;
-    Bits x = {}, y = {};
-    for (int m = 0; m < 4; ++m) {
-      const double* a = seen[m];
-      const double* b = now[m];
-      int o = 0;
-      for (; o + 2 * W <= count[m]; o += 2 * W) {
-        x |= load<Bits>(a + o) ^ load<Bits>(b + o);
-        y |= load<Bits>(a + o + W) ^ load<Bits>(b + o + W);
-      }
-      for (; o + W <= count[m]; o += W) x |= load<Bits>(a + o) ^ load<Bits>(b + o);
-      for (; o < count[m]; ++o) differ |= load<std::uint64_t>(a + o) ^ load<std::uint64_t>(b + o);
-    }
-    x |= y;
-    for (int c = 0; c < W; ++c) differ |= x[c];
-    return differ == 0;
-  }
-#endif
-  for (int m = 0; m < 4; ++m)
-    for (int o = 0; o < count[m]; ++o) differ |= load<std::uint64_t>(seen[m] + o) ^ load<std::uint64_t>(now[m] + o);
-  return differ == 0;
-}
-
-// Whether the model the kernel was handed still has the numbers its layout was made from.
-template <class V>
-TREMOR_ALWAYS_INLINE bool layout_is_current(const KernelArguments& a) {
-  bool same = same_matrices_with<V>(a.seen, a.now, a.counts);
-  const int lanes = block_lanes * ((a.muscle_count + block_lanes - 1) / block_lanes);
-  std::uint64_t differ = 0;
-  for (int k = 0; k < a.muscle_count; ++k) {
-    const Muscle& mu = a.muscle_list[k];
-    differ |= (load<std::uint64_t>(&mu.t1_s) ^ load<std::uint64_t>(a.muscles + k)) |
-              (load<std::uint64_t>(&mu.t2_s) ^ load<std::uint64_t>(a.muscles + lanes + k)) |
-              (load<std::uint64_t>(&mu.peak_force_n) ^ load<std::uint64_t>(a.muscles + 2 * lanes + k));
-  }
-  return same && differ == 0;
 }
 
 // ----- Any size: rows in memory, the pivot searched at every step. --------------------------------
@@ -495,9 +438,8 @@ TREMOR_ALWAYS_INLINE Outcome eliminate_and_solve_small(const KernelArguments& a)
     }
   }
   // The work below does not wait for that chain and, coming after it in the program, runs in its
-  // shadow. First whether the layout still matches the model, and whether the pivots held: every
-  // |l| <= 1 (up to rounding), i.e. no candidate was larger than its step's pivot.
-  if (!layout_is_current<V>(a)) return Outcome::layout_stale;
+  // shadow. First whether the pivots held: every |l| <= 1 (up to rounding), i.e. no candidate was
+  // larger than its step's pivot.
   bool pivots_hold = true;
   TREMOR_UNROLL for (int v = 0; v < PV; ++v)
     TREMOR_UNROLL for (int c = 0; c < W; ++c) pivots_hold &= lane_of(worst[v], c) <= 1.0 + 1e-12;
@@ -588,7 +530,6 @@ TREMOR_ALWAYS_INLINE Outcome evaluate_response_with(const KernelArguments& a, bo
     const Outcome outcome = eliminate_and_solve_small<V>(a);
     if (outcome != Outcome::pivots_changed) return outcome;
   }
-  if (!layout_is_current<V>(a)) return Outcome::layout_stale;
   eliminate_and_solve_searching<V>(a);
   return Outcome::done;
 }
@@ -622,189 +563,253 @@ const KernelSet& kernels() {
 
 std::size_t blocks_for(Eigen::Index columns) { return static_cast<std::size_t>((columns + 7) / 8); }
 
+/// Cache-line-aligned storage, so that no vector load of the kernel splits across two lines.
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t alignment{64};
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {}
+  T* allocate(std::size_t count) { return static_cast<T*>(::operator new(count * sizeof(T), alignment)); }
+  void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, alignment); }
+  template <class U>
+  bool operator==(const CacheLineAllocator<U>&) const noexcept { return true; }
+};
+/// Blocks of 8 doubles (one cache line), the unit of every row and column operation of the kernel.
+using Blocks = std::vector<double, CacheLineAllocator<double>>;
+
+enum class RightHandSide { moment_arms_times_gains, moment_arms, identity };
+
 }  // namespace
 
-ResponseWorkspace::ResponseWorkspace(const LimbModel& model) : gains_(model.muscle_count()), lu_(model.dof_count()) {
-  refresh_model_layout(model);
-}
+// The bound model in the kernel's layout (the workspace's only copy of its numbers) and the state
+// of the last evaluation, which solve() and lu() read.
+struct ResponseWorkspace::Impl {
+  Eigen::Index n = 0;  ///< DOFs of the bound model
+  Eigen::Index m = 0;  ///< muscles
 
-void ResponseWorkspace::refresh_model_layout(const LimbModel& model) {
-  const Eigen::Index n = model.dof_count(), m = model.muscle_count();
-  seen_stiffness_ = model.stiffness;
-  seen_inertia_ = model.inertia;
-  seen_damping_ = model.damping;
-  seen_moment_arm_ = model.moment_arm_m;
+  // The bound model in blocks padded with zeros.
+  Blocks z_source_rows;     ///< row i: K, I, D blocks (ceil(n/8) each)
+  Blocks z_source_columns;  ///< n <= 8: column j: K, I, D blocks, rows in z_columns_order
+  std::vector<int> z_columns_order;
+  Blocks moment_arm_rows;   ///< row i: M blocks (ceil(m/8))
+  Blocks identity_rows;     ///< row i: row i of the n x n identity
+  Blocks muscle_lanes;      ///< t1, t2, C blocks
 
-  const std::size_t zb = blocks_for(n), mb = blocks_for(m), rows = static_cast<std::size_t>(n);
+  // The last evaluation; solve() reuses its factorisation.
+  double omega_rad_s = 0;
+  bool factorised = false;
+  bool pivot_order_known = false;  ///< pivot_rows holds the last pivot order, tried first next time
+  std::size_t row_blocks = 0;      ///< blocks per row part (real or imaginary): Z then B
+  /// The rows of [Z | B]: storage row s has 8 row_blocks real doubles from 16 s row_blocks, then
+  /// as many imaginary ones. Afterwards storage row storage_rows[k] holds row k of U in its
+  /// columns >= k (the entries left of k are not used) or, if upper_by_columns, storage row j
+  /// holds column j of U with U(k, j) at column k.
+  Blocks rows;
+  bool upper_by_columns = false;
+  Blocks gain_blocks;                 ///< real then imaginary blocks of G1's diagonal
+  std::vector<int> pivot_rows;        ///< row of Z chosen as pivot at step k
+  std::vector<int> storage_rows;      ///< storage row of step k
+  std::vector<double> lower;          ///< multipliers of step k: real parts by storage row from
+                                      ///< 2 k lower_stride, then imaginary parts
+  std::size_t lower_stride = 0;
+  std::vector<double> pivot_inverse;  ///< (real, imaginary) of 1 / U(k, k)
+  Eigen::VectorXcd gains;             ///< G1's diagonal of the last full()
+  // Filled on demand by the const lu(); the workspace reaches Impl through a pointer, so no
+  // `mutable` is needed.
+  Eigen::PartialPivLU<Eigen::MatrixXcd> lu;
+  bool lu_current = false;
+
+  void lay_out(const LimbModel& model);
+  void evaluate(double omega, RightHandSide rhs, Eigen::MatrixXcd& out);
+  /// K(i, j), I(i, j) or D(i, j) (part 0, 1, 2) as laid out.
+  double source(int part, Eigen::Index i, Eigen::Index j) const {
+    const std::size_t zb = blocks_for(n);
+    return z_source_rows[8 * (3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(part)) * zb + static_cast<std::size_t>(j)];
+  }
+};
+
+// Every array is assign()ed to its new size: a workspace bound again to a model of the same size
+// (a loop over designs) keeps its allocations.
+void ResponseWorkspace::Impl::lay_out(const LimbModel& model) {
+  n = model.dof_count();
+  m = model.muscle_count();
+  const std::size_t zb = blocks_for(n), mb = blocks_for(m), row_count = static_cast<std::size_t>(n);
   // Column col of a block row starting at block first_block is double 8 first_block + col.
   auto put = [](Blocks& blocks, std::size_t first_block, Eigen::Index col, double value) {
     blocks[8 * first_block + static_cast<std::size_t>(col)] = value;
   };
-  z_source_rows_.assign(8 * 3 * rows * zb, 0.0);
-  moment_arm_rows_.assign(8 * rows * mb, 0.0);
-  identity_rows_.assign(8 * rows * zb, 0.0);
+  z_source_rows.assign(8 * 3 * row_count * zb, 0.0);
+  moment_arm_rows.assign(8 * row_count * mb, 0.0);
+  identity_rows.assign(8 * row_count * zb, 0.0);
   for (Eigen::Index i = 0; i < n; ++i) {
     const std::size_t z_first = 3 * static_cast<std::size_t>(i) * zb;
     for (Eigen::Index j = 0; j < n; ++j) {
-      put(z_source_rows_, z_first, j, model.stiffness(i, j));
-      put(z_source_rows_, z_first + zb, j, model.inertia(i, j));
-      put(z_source_rows_, z_first + 2 * zb, j, model.damping(i, j));
+      put(z_source_rows, z_first, j, model.stiffness(i, j));
+      put(z_source_rows, z_first + zb, j, model.inertia(i, j));
+      put(z_source_rows, z_first + 2 * zb, j, model.damping(i, j));
     }
-    for (Eigen::Index k = 0; k < m; ++k) put(moment_arm_rows_, static_cast<std::size_t>(i) * mb, k, model.moment_arm_m(i, k));
-    put(identity_rows_, static_cast<std::size_t>(i) * zb, i, 1.0);
+    for (Eigen::Index k = 0; k < m; ++k) put(moment_arm_rows, static_cast<std::size_t>(i) * mb, k, model.moment_arm_m(i, k));
+    put(identity_rows, static_cast<std::size_t>(i) * zb, i, 1.0);
   }
-  muscle_lanes_.assign(8 * 3 * mb, 0.0);
+  muscle_lanes.assign(8 * 3 * mb, 0.0);
   for (Eigen::Index k = 0; k < m; ++k) {
     const Muscle& mu = model.muscles[static_cast<std::size_t>(k)];
-    put(muscle_lanes_, 0, k, mu.t1_s);
-    put(muscle_lanes_, mb, k, mu.t2_s);
-    put(muscle_lanes_, 2 * mb, k, mu.peak_force_n);
+    put(muscle_lanes, 0, k, mu.t1_s);
+    put(muscle_lanes, mb, k, mu.t2_s);
+    put(muscle_lanes, 2 * mb, k, mu.peak_force_n);
   }
-  gain_blocks_.assign(8 * 2 * mb, 0.0);
-  rows_.assign(8 * 2 * rows * (zb + std::max({zb, mb, std::size_t{2}})), 0.0);
-  pivot_rows_.assign(rows, 0);
-  storage_rows_.assign(rows, 0);
-  lower_stride_ = 8 * zb;
-  lower_.assign(2 * rows * lower_stride_, 0.0);
-  z_source_columns_.clear();
-  z_columns_order_.clear();
-  pivot_inverse_.assign(2 * rows, 0.0);
-  pivot_order_known_ = false;
-  factorised_ = false;
+  gain_blocks.assign(8 * 2 * mb, 0.0);
+  rows.assign(8 * 2 * row_count * (zb + std::max({zb, mb, std::size_t{2}})), 0.0);
+  pivot_rows.assign(row_count, 0);
+  storage_rows.assign(row_count, 0);
+  lower_stride = 8 * zb;
+  lower.assign(2 * row_count * lower_stride, 0.0);
+  z_source_columns.clear();
+  z_columns_order.clear();
+  pivot_inverse.assign(2 * row_count, 0.0);
+  gains.setZero(m);
+  pivot_order_known = false;
+  factorised = false;
+  lu_current = false;
 }
 
-void ResponseWorkspace::evaluate(const LimbModel& model, double omega, RightHandSide rhs, Eigen::MatrixXcd& out) {
-  const Eigen::MatrixXd* const seen[4] = {&seen_stiffness_, &seen_inertia_, &seen_damping_, &seen_moment_arm_};
-  const Eigen::MatrixXd* const now[4] = {&model.stiffness, &model.inertia, &model.damping, &model.moment_arm_m};
-  bool same_shapes = muscle_lanes_.size() == 8 * 3 * blocks_for(model.muscle_count());
-  for (int i = 0; i < 4; ++i) same_shapes = same_shapes && seen[i]->rows() == now[i]->rows() && seen[i]->cols() == now[i]->cols();
-  if (!same_shapes) refresh_model_layout(model);
-
-  const Eigen::Index n = model.dof_count(), m = model.muscle_count();
+void ResponseWorkspace::Impl::evaluate(double omega, RightHandSide rhs, Eigen::MatrixXcd& out) {
   const Eigen::Index columns = rhs == RightHandSide::identity ? n : m;
   const std::size_t zb = blocks_for(n), bb = blocks_for(columns);
-  row_blocks_ = zb + std::max<std::size_t>(bb, 2);  // the small kernel's rows hold 16 columns of B
+  row_blocks = zb + std::max<std::size_t>(bb, 2);  // the small kernel's rows hold 16 columns of B
   if (out.rows() != n || out.cols() != columns) out.resize(n, columns);
   const bool apply_gains = rhs == RightHandSide::moment_arms_times_gains;
-  if (apply_gains && gains_.size() != m) gains_.resize(m);
 
   // Up to 8 DOFs the kernel takes Z by columns, its rows in the order it tries (the last pivot
-  // order), laid out again whenever that order has changed.
-  if (n <= 8 && pivot_order_known_ && z_columns_order_ != pivot_rows_) {
-    z_columns_order_ = pivot_rows_;
-    z_source_columns_.assign(8 * 3 * static_cast<std::size_t>(n), 0.0);
+  // order), laid out again from the rows whenever that order has changed.
+  if (n <= 8 && pivot_order_known && z_columns_order != pivot_rows) {
+    z_columns_order = pivot_rows;
+    z_source_columns.assign(8 * 3 * static_cast<std::size_t>(n), 0.0);
     for (Eigen::Index j = 0; j < n; ++j)
       for (Eigen::Index s = 0; s < n; ++s) {
-        const Eigen::Index i = pivot_rows_[static_cast<std::size_t>(s)];
+        const Eigen::Index i = pivot_rows[static_cast<std::size_t>(s)];
         const std::size_t at = 8 * 3 * static_cast<std::size_t>(j) + static_cast<std::size_t>(s);
-        z_source_columns_[at] = seen_stiffness_(i, j);
-        z_source_columns_[at + 8] = seen_inertia_(i, j);
-        z_source_columns_[at + 16] = seen_damping_(i, j);
+        for (int part = 0; part < 3; ++part) z_source_columns[at + 8 * static_cast<std::size_t>(part)] = source(part, i, j);
       }
   }
 
-  // The kernel compares the model's matrices with the layout's (its contents, the shapes being
-  // equal by now) and reports a stale layout, which is then rebuilt for a second run.
-  auto run = [&](bool try_previous_order) {
-    KernelArguments a;
-    a.n = static_cast<int>(n);
-    a.columns = static_cast<int>(columns);
-    a.z_blocks = static_cast<int>(zb);
-    a.rhs_blocks = static_cast<int>(bb);
-    a.row_blocks = static_cast<int>(row_blocks_);
-    a.omega = omega;
-    a.apply_gains = apply_gains;
-    a.z_source = z_source_rows_.data();
-    a.z_columns = z_source_columns_.data();
-    a.rhs_source = (rhs == RightHandSide::identity ? identity_rows_ : moment_arm_rows_).data();
-    a.muscles = muscle_lanes_.data();
-    a.gains = gain_blocks_.data();
-    a.gains_out = gains_.data();
-    a.rows = rows_.data();
-    a.pivot_rows = pivot_rows_.data();
-    a.storage_rows = storage_rows_.data();
-    a.lower = lower_.data();
-    a.lower_stride = static_cast<int>(lower_stride_);
-    a.upper_by_columns = &upper_by_columns_;
-    a.pivot_inverse = pivot_inverse_.data();
-    a.out = out.data();
-    a.muscle_list = model.muscles.data();
-    a.muscle_count = static_cast<int>(m);
-    for (int i = 0; i < 4; ++i) {
-      a.seen[i] = seen[i]->data();
-      a.now[i] = now[i]->data();
-      a.counts[i] = static_cast<int>(now[i]->size());
-    }
-    return kernels().evaluate(a, try_previous_order);
-  };
-  if (run(pivot_order_known_) == Outcome::layout_stale) {
-    refresh_model_layout(model);
-    run(false);
+  KernelArguments a;
+  a.n = static_cast<int>(n);
+  a.columns = static_cast<int>(columns);
+  a.z_blocks = static_cast<int>(zb);
+  a.rhs_blocks = static_cast<int>(bb);
+  a.row_blocks = static_cast<int>(row_blocks);
+  a.omega = omega;
+  a.apply_gains = apply_gains;
+  a.z_source = z_source_rows.data();
+  a.z_columns = z_source_columns.data();
+  a.rhs_source = (rhs == RightHandSide::identity ? identity_rows : moment_arm_rows).data();
+  a.muscles = muscle_lanes.data();
+  a.gains = gain_blocks.data();
+  a.gains_out = gains.data();
+  a.rows = rows.data();
+  a.pivot_rows = pivot_rows.data();
+  a.storage_rows = storage_rows.data();
+  a.lower = lower.data();
+  a.lower_stride = static_cast<int>(lower_stride);
+  a.upper_by_columns = &upper_by_columns;
+  a.pivot_inverse = pivot_inverse.data();
+  a.out = out.data();
+  kernels().evaluate(a, pivot_order_known);
+
+  pivot_order_known = true;
+  omega_rad_s = omega;
+  factorised = true;
+  lu_current = false;
+}
+
+ResponseWorkspace::ResponseWorkspace(const LimbModel& model) : impl_(std::make_unique<Impl>()) { impl_->lay_out(model); }
+
+ResponseWorkspace::~ResponseWorkspace() = default;
+ResponseWorkspace::ResponseWorkspace(ResponseWorkspace&&) noexcept = default;
+ResponseWorkspace& ResponseWorkspace::operator=(ResponseWorkspace&&) noexcept = default;
+
+ResponseWorkspace::ResponseWorkspace(const ResponseWorkspace& other)
+    : impl_(other.impl_ ? std::make_unique<Impl>(*other.impl_) : nullptr) {}
+
+ResponseWorkspace& ResponseWorkspace::operator=(const ResponseWorkspace& other) {
+  if (this == &other) return *this;
+  if (!other.impl_) {
+    impl_.reset();
+  } else if (impl_) {
+    *impl_ = *other.impl_;  // into the existing allocations
+  } else {
+    impl_ = std::make_unique<Impl>(*other.impl_);
   }
-
-  pivot_order_known_ = true;
-  omega_ = omega;
-  factorised_ = true;
-  lu_current_ = false;
+  return *this;
 }
 
-void ResponseWorkspace::full(const LimbModel& model, double omega, Eigen::MatrixXcd& out) {
-  evaluate(model, omega, RightHandSide::moment_arms_times_gains, out);
+void ResponseWorkspace::bind(const LimbModel& model) {
+  if (!impl_) impl_ = std::make_unique<Impl>();  // a moved-from workspace
+  impl_->lay_out(model);
 }
 
-void ResponseWorkspace::force(const LimbModel& model, double omega, Eigen::MatrixXcd& out) {
-  evaluate(model, omega, RightHandSide::moment_arms, out);
+void ResponseWorkspace::full(double omega, Eigen::MatrixXcd& out) {
+  impl_->evaluate(omega, RightHandSide::moment_arms_times_gains, out);
 }
 
-void ResponseWorkspace::impedance(const LimbModel& model, double omega, Eigen::MatrixXcd& out) {
-  evaluate(model, omega, RightHandSide::identity, out);
-}
+void ResponseWorkspace::force(double omega, Eigen::MatrixXcd& out) { impl_->evaluate(omega, RightHandSide::moment_arms, out); }
+
+void ResponseWorkspace::impedance(double omega, Eigen::MatrixXcd& out) { impl_->evaluate(omega, RightHandSide::identity, out); }
+
+const Eigen::VectorXcd& ResponseWorkspace::last_excitation_gains() const { return impl_->gains; }
 
 void ResponseWorkspace::solve(const Eigen::MatrixXcd& rhs, Eigen::MatrixXcd& out) const {
-  if (!factorised_) throw std::logic_error("ResponseWorkspace::solve before full(), force() or impedance()");
-  const Eigen::Index n = static_cast<Eigen::Index>(pivot_rows_.size());
+  const Impl& s = *impl_;
+  if (!s.factorised) throw std::logic_error("ResponseWorkspace::solve before full(), force() or impedance()");
+  const Eigen::Index n = s.n;
   if (rhs.rows() != n) throw std::logic_error("ResponseWorkspace::solve: the right-hand side needs one row per DOF");
-  const std::size_t row_doubles = 8 * row_blocks_;
+  const std::size_t row_doubles = 8 * s.row_blocks;
   const auto step = [](Eigen::Index k) { return static_cast<std::size_t>(k); };
   // U(k, j), L(k, j) and 1 / U(k, k) of step k, from the storage row of step k.
   const auto u = [&](Eigen::Index k, Eigen::Index j) {
-    const std::size_t at = upper_by_columns_ ? 2 * step(j) * row_doubles + step(k)
-                                             : 2 * static_cast<std::size_t>(storage_rows_[step(k)]) * row_doubles + step(j);
-    return Complex(rows_[at], rows_[at + row_doubles]);
+    const std::size_t at = s.upper_by_columns ? 2 * step(j) * row_doubles + step(k)
+                                              : 2 * static_cast<std::size_t>(s.storage_rows[step(k)]) * row_doubles + step(j);
+    return Complex(s.rows[at], s.rows[at + row_doubles]);
   };
   const auto l = [&](Eigen::Index k, Eigen::Index j) {  // step j's multiplier of step k's row
-    const std::size_t at = 2 * step(j) * lower_stride_ + static_cast<std::size_t>(storage_rows_[step(k)]);
-    return Complex(lower_[at], lower_[at + lower_stride_]);
+    const std::size_t at = 2 * step(j) * s.lower_stride + static_cast<std::size_t>(s.storage_rows[step(k)]);
+    return Complex(s.lower[at], s.lower[at + s.lower_stride]);
   };
-  const auto inverse = [&](Eigen::Index k) { return Complex(pivot_inverse_[2 * step(k)], pivot_inverse_[2 * step(k) + 1]); };
+  const auto inverse = [&](Eigen::Index k) { return Complex(s.pivot_inverse[2 * step(k)], s.pivot_inverse[2 * step(k) + 1]); };
   Eigen::MatrixXcd x(n, rhs.cols());  // rhs and out may be the same matrix
   for (Eigen::Index c = 0; c < rhs.cols(); ++c) {
     // L y = P b ...
     for (Eigen::Index k = 0; k < n; ++k) {
-      Complex y = rhs(pivot_rows_[step(k)], c);
+      Complex y = rhs(s.pivot_rows[step(k)], c);
       for (Eigen::Index j = 0; j < k; ++j) y -= l(k, j) * x(j, c);
       x(k, c) = y;
     }
     // ... then U x = y.
     for (Eigen::Index k = n - 1; k >= 0; --k) {
-      Complex s = x(k, c);
-      for (Eigen::Index j = k + 1; j < n; ++j) s -= u(k, j) * x(j, c);
-      x(k, c) = s * inverse(k);
+      Complex sum = x(k, c);
+      for (Eigen::Index j = k + 1; j < n; ++j) sum -= u(k, j) * x(j, c);
+      x(k, c) = sum * inverse(k);
     }
   }
   out = std::move(x);
 }
 
 const Eigen::PartialPivLU<Eigen::MatrixXcd>& ResponseWorkspace::lu() const {
-  if (!factorised_) throw std::logic_error("ResponseWorkspace::lu before full(), force() or impedance()");
-  if (!lu_current_) {
-    Eigen::MatrixXcd z(seen_stiffness_.rows(), seen_stiffness_.cols());
-    z.real() = seen_stiffness_ - omega_ * omega_ * seen_inertia_;
-    z.imag() = omega_ * seen_damping_;
-    lu_.compute(z);
-    lu_current_ = true;
+  Impl& s = *impl_;
+  if (!s.factorised) throw std::logic_error("ResponseWorkspace::lu before full(), force() or impedance()");
+  if (!s.lu_current) {
+    // Z = K - w^2 I + j w D from the layout, entry by entry as dynamic_stiffness() forms it.
+    const double w = s.omega_rad_s, w2 = w * w;
+    Eigen::MatrixXcd z(s.n, s.n);
+    for (Eigen::Index j = 0; j < s.n; ++j)
+      for (Eigen::Index i = 0; i < s.n; ++i) z(i, j) = Complex(s.source(0, i, j) - w2 * s.source(1, i, j), w * s.source(2, i, j));
+    s.lu.compute(z);
+    s.lu_current = true;
   }
-  return lu_;
+  return s.lu;
 }
 
 Eigen::MatrixXcd transfer_matrix(const LimbModel& model, double frequency_hz, Submodel submodel) {
@@ -813,9 +818,9 @@ Eigen::MatrixXcd transfer_matrix(const LimbModel& model, double frequency_hz, Su
   switch (submodel) {
     case Submodel::excitation: return excitation_gains(model, w).asDiagonal();
     case Submodel::geometry: return model.moment_arm_m.cast<Complex>();
-    case Submodel::impedance: ResponseWorkspace(model).impedance(model, w, out); return out;
-    case Submodel::force: ResponseWorkspace(model).force(model, w, out); return out;
-    case Submodel::full: ResponseWorkspace(model).full(model, w, out); return out;
+    case Submodel::impedance: ResponseWorkspace(model).impedance(w, out); return out;
+    case Submodel::force: ResponseWorkspace(model).force(w, out); return out;
+    case Submodel::full: ResponseWorkspace(model).full(w, out); return out;
   }
   return out;
 }
@@ -837,8 +842,8 @@ FrequencySweep sweep(const LimbModel& model, const std::vector<double>& frequenc
     const double w = angular_frequency(frequencies_hz[f]);
     switch (submodel) {
       case Submodel::full: break;  // computed above, a batch of frequencies at a time
-      case Submodel::force: ws.force(model, w, s.values[f]); break;
-      case Submodel::impedance: ws.impedance(model, w, s.values[f]); break;
+      case Submodel::force: ws.force(w, s.values[f]); break;
+      case Submodel::impedance: ws.impedance(w, s.values[f]); break;
       case Submodel::excitation: s.values[f] = excitation_gains(model, w).asDiagonal(); break;
       case Submodel::geometry: s.values[f] = model.moment_arm_m.cast<Complex>(); break;
     }

@@ -37,14 +37,14 @@ ImpedanceModes impedance_modes(const LimbModel& model) {
 
 namespace {
 
-// Magnitude of one entry of a submodel's matrix at f (Hz), from a workspace.
-double entry_magnitude(ResponseWorkspace& ws, const LimbModel& model, Submodel submodel, double f,
+// Magnitude of one entry of a submodel's matrix at f (Hz), from the workspace bound to the model.
+double entry_magnitude(ResponseWorkspace& ws, Submodel submodel, double f,
                        Eigen::Index i, Eigen::Index k, Eigen::MatrixXcd& buffer) {
   const double w = angular_frequency(f);
   switch (submodel) {
-    case Submodel::full: ws.full(model, w, buffer); break;
-    case Submodel::force: ws.force(model, w, buffer); break;
-    case Submodel::impedance: ws.impedance(model, w, buffer); break;
+    case Submodel::full: ws.full(w, buffer); break;
+    case Submodel::force: ws.force(w, buffer); break;
+    case Submodel::impedance: ws.impedance(w, buffer); break;
     default: throw std::invalid_argument("resonance needs the full, force or impedance submodel");
   }
   return std::abs(buffer(i, k));
@@ -75,11 +75,11 @@ Eigen::MatrixXd resonance_frequencies(const LimbModel& model, Submodel submodel,
       // Golden-section search for the maximum in [f_{best-1}, f_{best+1}].
       double a = grid[best - 1], b = best + 1 < grid.size() ? grid[best + 1] : grid[best];
       double x1 = b - golden * (b - a), x2 = a + golden * (b - a);
-      double f1 = entry_magnitude(ws, model, submodel, x1, i, k, buffer);
-      double f2 = entry_magnitude(ws, model, submodel, x2, i, k, buffer);
+      double f1 = entry_magnitude(ws, submodel, x1, i, k, buffer);
+      double f2 = entry_magnitude(ws, submodel, x2, i, k, buffer);
       while (b - a > opt.tolerance_hz) {
-        if (f1 < f2) { a = x1; x1 = x2; f1 = f2; x2 = a + golden * (b - a); f2 = entry_magnitude(ws, model, submodel, x2, i, k, buffer); }
-        else { b = x2; x2 = x1; f2 = f1; x1 = b - golden * (b - a); f1 = entry_magnitude(ws, model, submodel, x1, i, k, buffer); }
+        if (f1 < f2) { a = x1; x1 = x2; f1 = f2; x2 = a + golden * (b - a); f2 = entry_magnitude(ws, submodel, x2, i, k, buffer); }
+        else { b = x2; x2 = x1; f2 = f1; x1 = b - golden * (b - a); f1 = entry_magnitude(ws, submodel, x1, i, k, buffer); }
       }
       out(i, k) = 0.5 * (a + b);
     }

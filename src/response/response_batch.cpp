@@ -295,13 +295,12 @@ void copy_row_major(const Eigen::MatrixXd& from, double* to) {
 }  // namespace
 
 struct ResponseBatch::Storage {
-  LimbModel model;
   ResponseWorkspace pivoting;  // lanes that need a row exchange, and models too large to batch
   int n = 0, m = 0;
   bool symmetric = false;
   AlignedDoubles stiffness, inertia, damping, moment_arm, t1, t2, peak_force;
   AlignedDoubles omega, z, gains, solution, spare;  // spare: G of padding lanes, discarded
-  explicit Storage(const LimbModel& from) : model(from), pivoting(from) {}
+  explicit Storage(const LimbModel& from) : pivoting(from) {}
 };
 
 ResponseBatch::ResponseBatch(const LimbModel& model) : storage_(std::make_unique<Storage>(model)) {
@@ -350,7 +349,7 @@ void ResponseBatch::full(const double* omegas, std::size_t count, Eigen::MatrixX
   for (std::size_t f = 0; f < count; ++f)
     if (out[f].rows() != s.n || out[f].cols() != s.m) out[f].resize(s.n, s.m);
   if (s.n > max_batched_dofs || s.n == 0 || s.m == 0) {
-    for (std::size_t f = 0; f < count; ++f) s.pivoting.full(s.model, omegas[f], out[f]);
+    for (std::size_t f = 0; f < count; ++f) s.pivoting.full(omegas[f], out[f]);
     return;
   }
   const BatchKernel& kernel = batch_kernel();
@@ -383,7 +382,7 @@ void ResponseBatch::full(const double* omegas, std::size_t count, Eigen::MatrixX
     const unsigned exchanged = kernel.run(a);
     for (std::size_t f = 0; f < used; ++f)
       if (exchanged & (1u << f)) {
-        s.pivoting.full(s.model, omegas[first + f], out[first + f]);
+        s.pivoting.full(omegas[first + f], out[first + f]);
         ++pivoted_points_;
       }
   }

@@ -64,19 +64,6 @@ double share_of_rows(const Eigen::MatrixXd& a, const std::vector<Eigen::Index>& 
 
 }  // namespace
 
-LimbModel with_diagonal_inertia(const LimbModel& model) {
-  LimbModel m = model;
-  m.inertia = Eigen::MatrixXd(model.inertia.diagonal().asDiagonal());
-  return m;
-}
-
-LimbModel with_diagonal_damping_stiffness(const LimbModel& model) {
-  LimbModel m = model;
-  m.damping = Eigen::MatrixXd(model.damping.diagonal().asDiagonal());
-  m.stiffness = Eigen::MatrixXd(model.stiffness.diagonal().asDiagonal());
-  return m;
-}
-
 std::vector<Eigen::Index> primary_dof(const LimbModel& model, Submodel input) {
   std::vector<Eigen::Index> out;
   if (input == Submodel::impedance) {
@@ -89,19 +76,6 @@ std::vector<Eigen::Index> primary_dof(const LimbModel& model, Submodel input) {
     out.push_back(best);
   }
   return out;
-}
-
-LimbModel with_quasi_diagonal_moment_arms(const LimbModel& model) {
-  LimbModel m = model;
-  const auto primary = primary_dof(model, Submodel::full);
-  m.moment_arm_m.setZero();
-  for (Eigen::Index k = 0; k < model.muscle_count(); ++k)
-    m.moment_arm_m(primary[static_cast<std::size_t>(k)], k) = model.moment_arm_m(primary[static_cast<std::size_t>(k)], k);
-  return m;
-}
-
-Eigen::MatrixXd magnitude_at(const LimbModel& model, Submodel input, double frequency_hz) {
-  return transfer_matrix(model, frequency_hz, input == Submodel::impedance ? Submodel::impedance : Submodel::full).cwiseAbs();
 }
 
 Eigen::VectorXcd pulse_harmonics(const PulseTrain& train, int harmonics, int samples) {
@@ -119,6 +93,41 @@ Eigen::VectorXcd pulse_harmonics(const PulseTrain& train, int harmonics, int sam
   return c / static_cast<double>(samples);
 }
 
+namespace {
+
+// ---- model variants and summaries ----------------------------------------------------------
+
+/// The model with I replaced by its diagonal.
+LimbModel with_diagonal_inertia(const LimbModel& model) {
+  LimbModel m = model;
+  m.inertia = Eigen::MatrixXd(model.inertia.diagonal().asDiagonal());
+  return m;
+}
+
+/// The model with D and K replaced by their diagonals.
+LimbModel with_diagonal_damping_stiffness(const LimbModel& model) {
+  LimbModel m = model;
+  m.damping = Eigen::MatrixXd(model.damping.diagonal().asDiagonal());
+  m.stiffness = Eigen::MatrixXd(model.stiffness.diagonal().asDiagonal());
+  return m;
+}
+
+/// The model with each muscle's column of M reduced to its largest |moment arm|.
+LimbModel with_quasi_diagonal_moment_arms(const LimbModel& model) {
+  LimbModel m = model;
+  const auto primary = primary_dof(model, Submodel::full);
+  m.moment_arm_m.setZero();
+  for (Eigen::Index k = 0; k < model.muscle_count(); ++k)
+    m.moment_arm_m(primary[static_cast<std::size_t>(k)], k) = model.moment_arm_m(primary[static_cast<std::size_t>(k)], k);
+  return m;
+}
+
+/// n x inputs |G| at a frequency for the chosen input kind.
+Eigen::MatrixXd magnitude_at(const LimbModel& model, Submodel input, double frequency_hz) {
+  return transfer_matrix(model, frequency_hz, input == Submodel::impedance ? Submodel::impedance : Submodel::full).cwiseAbs();
+}
+
+/// Summary of a model variant at the reference frequency for uniform input.
 VariantSummary summarise_variant(const std::string& label, const LimbModel& model, Submodel input, double f,
                                  const std::vector<std::string>& distal) {
   VariantSummary v;
@@ -129,8 +138,6 @@ VariantSummary summarise_variant(const std::string& label, const LimbModel& mode
   v.distal_dof_share = share_of_rows(mag, indices_of(model.dof_names, distal));
   return v;
 }
-
-namespace {
 
 PulseInputSummary summarise_pulse(const std::string& label, const LimbModel& model, Submodel input, const PulseTrain& train,
                                   int harmonics) {
@@ -152,310 +159,360 @@ PulseInputSummary summarise_pulse(const std::string& label, const LimbModel& mod
   return s;
 }
 
+// ---- one function per analysis -------------------------------------------------------------
+
+/// What every analysis of one run shares: the model, the options and the quantities derived
+/// from them once. The band magnitudes |G(f)| (n x inputs per band frequency) are swept on first
+/// use, by whichever of the magnitude ratios, the top contributors or principle 1 runs first,
+/// and shared by the others.
+struct StudyContext {
+  StudyContext(const LimbModel& m, const StudyOptions& o)
+      : model(m),
+        opt(o),
+        input(o.input == Submodel::impedance ? Submodel::impedance : Submodel::full),
+        torque(input == Submodel::impedance),
+        inputs(input_names_of(m, input)),
+        n(m.dof_count()),
+        p(static_cast<Eigen::Index>(inputs.size())),
+        band(frequency_grid(o.band_low_hz, o.band_high_hz, o.band_step_hz)),
+        distal(indices_of(m.dof_names, o.distal_dofs)),
+        fref(o.reference_frequency_hz) {}
+
+  const std::vector<Eigen::MatrixXd>& band_magnitudes() const {
+    if (band_magnitudes_.empty()) band_magnitudes_ = magnitude_phase(sweep(model, band, input)).magnitude;
+    return band_magnitudes_;
+  }
+
+  const LimbModel& model;
+  const StudyOptions& opt;
+  const Submodel input;                   ///< full (muscle activity in) or impedance (torque in)
+  const bool torque;
+  const std::vector<std::string> inputs;  ///< muscle names, or DOF names for torque input
+  const Eigen::Index n, p;                ///< DOF and inputs
+  const std::vector<double> band;         ///< the band grid (Hz)
+  const std::vector<Eigen::Index> distal; ///< indices of the distal DOF
+  const double fref;                      ///< the reference frequency (Hz)
+
+ private:
+  mutable std::vector<Eigen::MatrixXd> band_magnitudes_;
+};
+
+TimeDomainProgression time_domain_progression(const StudyContext& c) {
+  const StudyOptions& opt = c.opt;
+  TimeDomainProgression td;
+  td.input = opt.time_domain_input;
+  td.train = opt.time_domain_train;
+  td.train.check();
+  const Eigen::Index col = c.torque ? c.model.dof_index(td.input) : c.model.muscle_index(td.input);
+  const auto steps = static_cast<Eigen::Index>(std::llround(opt.time_domain_duration_s / opt.time_step_s)) + 1;
+  Eigen::MatrixXd u = Eigen::MatrixXd::Zero(steps, c.p);
+  u.col(col) = sample(td.train, opt.time_step_s, steps);
+  td.simulation = simulate(c.model, u, opt.time_step_s, c.input);
+  // The steady state is read over the last full period of the train (or the whole run if shorter).
+  const auto per = std::min<Eigen::Index>(steps, static_cast<Eigen::Index>(std::llround(1.0 / (td.train.frequency_hz * opt.time_step_s))));
+  const Eigen::MatrixXd last = td.simulation.displacement.bottomRows(per);
+  td.steady_peak_to_peak_rad = last.colwise().maxCoeff() - last.colwise().minCoeff();
+  return td;
+}
+
+ImpulseResponses impulse_analysis(const StudyContext& c) {
+  ImpulseOptions io = c.opt.impulse;
+  io.input = c.input;
+  return impulse_responses(c.model, io);
+}
+
+MagnitudeRatios magnitude_ratios(const StudyContext& c) {
+  MagnitudeRatios mr;
+  mr.frequencies_hz = c.band;
+  mr.magnitude = c.band_magnitudes();
+  mr.resonance_hz = resonance_frequencies(c.model, c.input);
+  mr.decreasing.resize(c.n, c.p);
+  int dec = 0, below = 0, counted = 0;
+  for (Eigen::Index i = 0; i < c.n; ++i)
+    for (Eigen::Index k = 0; k < c.p; ++k) {
+      bool d = true;
+      for (std::size_t f = 1; f < c.band.size(); ++f) d = d && mr.magnitude[f](i, k) < mr.magnitude[f - 1](i, k);
+      mr.decreasing(i, k) = d;
+      dec += d;
+      if (!std::isnan(mr.resonance_hz(i, k))) {  // NaN: |G_ik| is identically zero
+        ++counted;
+        below += mr.resonance_hz(i, k) < c.opt.band_low_hz;
+      }
+    }
+  mr.decreasing_in_band_fraction = static_cast<double>(dec) / static_cast<double>(c.n * c.p);
+  mr.resonance_below_band_fraction = counted ? static_cast<double>(below) / counted : nan;
+  return mr;
+}
+
+Phasors phasors_at_reference(const StudyContext& c) {
+  Phasors ph;
+  ph.frequency_hz = c.fref;
+  ph.value = transfer_matrix(c.model, c.fref, c.input);
+  return ph;
+}
+
+MagnitudeTable magnitude_table(const StudyContext& c) {
+  MagnitudeTable t;
+  t.frequency_hz = c.fref;
+  t.magnitude = magnitude_at(c.model, c.input, c.fref);
+  t.row_mean = t.magnitude.rowwise().mean();
+  t.column_mean = t.magnitude.colwise().mean().transpose();
+  t.row_sum = t.magnitude.rowwise().sum();
+  t.distal_dof_share = share_of_rows(t.magnitude, c.distal);
+  if (c.torque) {
+    t.forearm_muscle_share = nan;  // torque input has no muscles
+  } else {
+    const auto forearm = indices_of(c.model.muscle_names(), c.opt.forearm_muscles);
+    double part = 0;
+    for (auto k : forearm) part += t.magnitude.col(k).sum();
+    t.forearm_muscle_share = part / t.magnitude.sum();
+  }
+  return t;
+}
+
+TopContributors top_contributors(const StudyContext& c) {
+  TopContributors tc;
+  tc.frequencies_hz = c.band;
+  for (const auto& mag : c.band_magnitudes()) {
+    std::vector<std::string> per_input, per_dof;
+    for (Eigen::Index k = 0; k < c.p; ++k) {
+      Eigen::Index i = 0;
+      mag.col(k).maxCoeff(&i);
+      per_input.push_back(c.model.dof_names[static_cast<std::size_t>(i)]);
+    }
+    for (Eigen::Index i = 0; i < c.n; ++i) {
+      Eigen::Index k = 0;
+      mag.row(i).maxCoeff(&k);
+      per_dof.push_back(c.inputs[static_cast<std::size_t>(k)]);
+    }
+    tc.top_dof_per_input.push_back(per_input);
+    tc.top_input_per_dof.push_back(per_dof);
+  }
+  return tc;
+}
+
+/// Pairs (DOF, input) counted for the coupling analysis: how many, in how many the first model
+/// carries more tremor than the second, and the ratio first / second where both are non-zero.
+struct PairTally {
+  int dominant = 0, total = 0;
+  std::vector<double> ratios;
+};
+
+/// Adds the pairs of a (first model) against b (second), both n x inputs; with `spread_only`,
+/// only the pairs off each input's own primary DOF.
+void tally_pairs(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const std::vector<Eigen::Index>& primary, bool spread_only,
+                 PairTally& out) {
+  for (Eigen::Index i = 0; i < a.rows(); ++i)
+    for (Eigen::Index k = 0; k < a.cols(); ++k) {
+      if (spread_only && primary[static_cast<std::size_t>(k)] == i) continue;
+      ++out.total;
+      out.dominant += a(i, k) > b(i, k);
+      if (a(i, k) > 0 && b(i, k) > 0) out.ratios.push_back(a(i, k) / b(i, k));
+    }
+}
+
+/// Median over pairs of |G| with D and K diagonalised against the default |G|, relative change.
+double damping_stiffness_median_change(const StudyContext& c, const Eigen::MatrixXd& default_magnitude) {
+  const Eigen::MatrixXd dk = magnitude_at(with_diagonal_damping_stiffness(c.model), c.input, c.fref);
+  std::vector<double> change;
+  for (Eigen::Index i = 0; i < c.n; ++i)
+    for (Eigen::Index k = 0; k < c.p; ++k)
+      if (default_magnitude(i, k) > 0) change.push_back(std::abs(dk(i, k) - default_magnitude(i, k)) / default_magnitude(i, k));
+  return median(change);
+}
+
+CouplingAnalysis coupling_analysis(const StudyContext& c) {
+  CouplingAnalysis ca;
+  ca.frequency_hz = c.fref;
+  const LimbModel geometry_only = with_diagonal_inertia(c.model);
+  const LimbModel inertia_only = c.torque ? with_diagonal_damping_stiffness(c.model) : with_quasi_diagonal_moment_arms(c.model);
+  ca.geometry_only_label = c.torque ? "I diagonal (damping and stiffness coupling only)" : "I diagonal (coupling by geometry)";
+  ca.inertia_only_label = c.torque ? "D and K diagonal (inertial coupling only)" : "M quasi-diagonal (coupling by inertia)";
+  ca.default_magnitude = magnitude_at(c.model, c.input, c.fref);
+  ca.geometry_only = magnitude_at(geometry_only, c.input, c.fref);
+  ca.inertia_only = magnitude_at(inertia_only, c.input, c.fref);
+  const auto primary = primary_dof(c.model, c.input);
+
+  PairTally all;
+  tally_pairs(ca.inertia_only, ca.geometry_only, primary, false, all);
+  ca.inertia_dominant_fraction = static_cast<double>(all.dominant) / all.total;
+  ca.median_ratio = median(all.ratios);
+
+  PairTally spread;
+  tally_pairs(ca.inertia_only, ca.geometry_only, primary, true, spread);
+  ca.inertia_dominant_fraction_spread = spread.total ? static_cast<double>(spread.dominant) / spread.total : nan;
+  ca.median_ratio_spread = median(spread.ratios);
+
+  PairTally band;
+  for (double f : c.band)
+    tally_pairs(magnitude_at(inertia_only, c.input, f), magnitude_at(geometry_only, c.input, f), primary, false, band);
+  ca.inertia_dominant_fraction_band = static_cast<double>(band.dominant) / band.total;
+  ca.median_ratio_band = median(band.ratios);
+
+  ca.damping_stiffness_coupling_median_change = damping_stiffness_median_change(c, ca.default_magnitude);
+  return ca;
+}
+
+Sensitivity sensitivity_analysis(const StudyContext& c) {
+  const StudyOptions& opt = c.opt;
+  auto variant = [&](const std::string& label, const LimbModel& m) { return summarise_variant(label, m, c.input, c.fref, opt.distal_dofs); };
+  Sensitivity s;
+  s.baseline.push_back(variant("default", c.model));
+  if (!c.torque)  // the excitation time constants belong to the muscles
+    for (const auto& [t1, t2] : opt.time_constants_s) {
+      LimbModel m = c.model;
+      for (auto& mu : m.muscles) { mu.t1_s = t1; mu.t2_s = t2; }
+      s.time_constants.push_back(variant("t1 = " + fixed(1000 * t1, 0) + " ms, t2 = " + fixed(1000 * t2, 0) + " ms", m));
+    }
+  for (double scale : opt.impedance_scales) {
+    for (int which = 0; which < 3; ++which) {
+      LimbModel m = c.model;
+      Eigen::MatrixXd& a = which == 0 ? m.inertia : which == 1 ? m.damping : m.stiffness;
+      a *= scale;
+      const char* name = which == 0 ? "I" : which == 1 ? "D" : "K";
+      s.impedance.push_back(variant(std::string(name) + " x " + fixed(scale, 2), m));
+    }
+  }
+  for (const auto& pm : opt.postures) s.postures.push_back(variant(pm.label, pm.model));
+  for (double w : opt.pulse_widths_s) {
+    PulseTrain t{PulseShape::triangle, opt.pulse_frequency_hz, w, 1.0, 0.0};
+    t.check();
+    s.pulse_widths.push_back(summarise_pulse("triangle " + fixed(1000 * w, 0) + " ms", c.model, c.input, t, opt.harmonics));
+  }
+  for (const auto& t : opt.pulse_shapes) {
+    t.check();
+    const bool has_width = t.shape == PulseShape::triangle || t.shape == PulseShape::rectangle;
+    s.pulse_shapes.push_back(summarise_pulse(to_string(t.shape) + (has_width ? " " + fixed(1000 * t.width_s, 0) + " ms" : ""), c.model,
+                                             c.input, t, opt.harmonics));
+  }
+  return s;
+}
+
+// ---- principles 1-4: each sets its evidence and returns its verdict -------------------------
+
+/// 1. Not transparent: the response filters (changes across the band) and mixes (tremor where
+///    the input exerts no direct torque; the distribution differs from that of the torques).
+PrincipleCheck principle_1(const StudyContext& c, const MagnitudeTable& t, PrincipleEvidence& e) {
+  const auto& mag = c.band_magnitudes();
+  e.summed_magnitude_ratio = mag.front().sum() / mag.back().sum();
+  // |torque at DOF i per unit input k|: M diag(F_max) for muscle input, the identity for torque input.
+  Eigen::MatrixXd torque_gain = c.torque ? Eigen::MatrixXd(Eigen::MatrixXd::Identity(c.n, c.n))
+                                         : Eigen::MatrixXd((c.model.moment_arm_m * c.model.peak_forces_n().asDiagonal()).cwiseAbs());
+  double indirect = 0;
+  for (Eigen::Index i = 0; i < c.n; ++i)
+    for (Eigen::Index k = 0; k < c.p; ++k)
+      if (torque_gain(i, k) <= 1e-6 * torque_gain.col(k).maxCoeff()) indirect += t.magnitude(i, k);
+  e.indirect_share = indirect / t.magnitude.sum();
+  const Eigen::VectorXd torque_dist = torque_gain.rowwise().sum() / torque_gain.sum();
+  const Eigen::VectorXd tremor_dist = t.row_sum / t.row_sum.sum();
+  e.torque_tremor_distance = 0.5 * (torque_dist - tremor_dist).cwiseAbs().sum();
+  return {1, e.summed_magnitude_ratio > 2.0 && e.indirect_share > 0.01 && e.torque_tremor_distance > 0.2};
+}
+
+/// 2. Inertial coupling spreads more than geometric; D/K coupling little; excitation none.
+PrincipleCheck principle_2(const StudyContext& c, const CouplingAnalysis& cp, PrincipleEvidence& e) {
+  e.inertia_dominant_fraction_spread = cp.inertia_dominant_fraction_spread;
+  e.median_ratio_spread = cp.median_ratio_spread;
+  e.inertia_dominant_fraction = cp.inertia_dominant_fraction;
+  e.median_ratio = cp.median_ratio;
+  e.inertia_dominant_fraction_band = cp.inertia_dominant_fraction_band;
+  e.median_ratio_band = cp.median_ratio_band;
+  e.damping_stiffness_coupling_median_change = cp.damping_stiffness_coupling_median_change;
+  // G1 as the response layer computes it: diagonal (one filter per muscle) unless a change to
+  // the excitation model couples the muscles, which would make this check fail.
+  const Eigen::MatrixXd g1 = transfer_matrix(c.model, c.fref, Submodel::excitation).cwiseAbs();
+  const double diagonal = g1.diagonal().maxCoeff();
+  e.excitation_offdiagonal_ratio = diagonal > 0 ? (g1 - Eigen::MatrixXd(g1.diagonal().asDiagonal())).maxCoeff() / diagonal : nan;
+  return {2, cp.inertia_dominant_fraction_spread > 0.5 && cp.median_ratio_spread > 1.0 && cp.damping_stiffness_coupling_median_change < 0.5 &&
+                 e.excitation_offdiagonal_ratio <= 1e-12};
+}
+
+/// 3. Narrow spread: each input's two largest DOF carry most (over half) of its summed tremor;
+///    spread evenly over n DOF they would carry 2/n.
+PrincipleCheck principle_3(const StudyContext& c, const MagnitudeTable& t, PrincipleEvidence& e) {
+  e.inputs = static_cast<int>(c.p);
+  e.least_narrow_share = 1.0;
+  e.even_share = 2.0 / static_cast<double>(c.n);
+  for (Eigen::Index k = 0; k < c.p; ++k) {
+    Eigen::VectorXd col = t.magnitude.col(k);
+    const double total = col.sum();
+    std::sort(col.data(), col.data() + col.size(), std::greater<double>());
+    const double share = col.size() > 1 ? (col(0) + col(1)) / total : 1.0;
+    if (share > 0.5) ++e.narrow_inputs;
+    if (share < e.least_narrow_share) {
+      e.least_narrow_share = share;
+      e.least_narrow_input = c.inputs[static_cast<std::size_t>(k)];
+    }
+    const auto strong = (t.magnitude.col(k).array() >= 0.5 * col(0)).count();
+    if (strong > 2) e.wide_inputs.emplace_back(c.inputs[static_cast<std::size_t>(k)], static_cast<long>(strong));
+  }
+  return {3, e.narrow_inputs == c.p};
+}
+
+/// 4. Uniform input: tremor increases proximal to distal; every input's largest DOF is distal.
+PrincipleCheck principle_4(const StudyContext& c, const MagnitudeTable& t, const TopContributors& top, PrincipleEvidence& e) {
+  const auto& distal_dofs = c.opt.distal_dofs;
+  for (const auto& per_input : top.top_dof_per_input) {
+    bool all = true;
+    for (const auto& d : per_input) all = all && std::find(distal_dofs.begin(), distal_dofs.end(), d) != distal_dofs.end();
+    e.all_distal_frequencies += all;
+  }
+  // Group means along the chain: shoulder, elbow, forearm and wrist.
+  auto group_mean = [&](const std::vector<std::string>& names) {
+    double s = 0;
+    int count = 0;
+    for (const auto& nm : names)
+      for (Eigen::Index i = 0; i < c.n; ++i)
+        if (c.model.dof_names[static_cast<std::size_t>(i)] == nm) { s += t.row_mean(i); ++count; }
+    return count ? s / count : nan;
+  };
+  e.shoulder_mean = group_mean({"SFE", "SAA", "SIER"});
+  e.elbow_mean = group_mean({"EFE"});
+  e.distal_mean = group_mean(defaults::distal_dofs());
+  e.distal_dof_share = t.distal_dof_share;
+  e.band_frequencies = static_cast<int>(c.band.size());
+  const bool increasing = e.shoulder_mean < e.elbow_mean && e.elbow_mean < e.distal_mean;
+  return {4, increasing && e.all_distal_frequencies == e.band_frequencies};
+}
+
+/// Principles 1-4 from the table, coupling and top contributors, which run_study computes
+/// whenever the principles are asked for.
+void check_principles(const StudyContext& c, StudyResult& r) {
+  PrincipleEvidence& e = r.principle_evidence;
+  e.band_low_hz = c.band.front();
+  e.band_high_hz = c.band.back();
+  e.reference_hz = c.fref;
+  r.principles.push_back(principle_1(c, *r.table, e));
+  r.principles.push_back(principle_2(c, *r.coupling, e));
+  r.principles.push_back(principle_3(c, *r.table, e));
+  r.principles.push_back(principle_4(c, *r.table, *r.top, e));
+}
 
 }  // namespace
 
 StudyResult run_study(const LimbModel& model, const StudyOptions& opt, const std::function<void(const std::string&)>& progress) {
   auto say = [&](const std::string& s) { if (progress) progress(s); };
   auto wants = [&](Analysis a) { return std::find(opt.analyses.begin(), opt.analyses.end(), a) != opt.analyses.end(); };
-  const Submodel input = opt.input == Submodel::impedance ? Submodel::impedance : Submodel::full;
-  const bool torque = input == Submodel::impedance;
+  // The principles draw on the magnitude ratios' band sweep, the table, the top contributors and
+  // the coupling: those run for them too, and are dropped at the end unless asked for.
+  const bool principles = wants(Analysis::principles);
+  const StudyContext c(model, opt);
   StudyResult r;
   r.options = opt;
   r.model_name = model.name;
   r.dofs = model.dof_names;
-  r.inputs = input_names_of(model, input);
-  const Eigen::Index n = model.dof_count();
-  const auto p = static_cast<Eigen::Index>(r.inputs.size());
-  const std::vector<double> band = frequency_grid(opt.band_low_hz, opt.band_high_hz, opt.band_step_hz);
-  const auto distal = indices_of(model.dof_names, opt.distal_dofs);
-  const double fref = opt.reference_frequency_hz;
+  r.inputs = c.inputs;
 
-  if (wants(Analysis::time_domain)) {
-    say("time-domain progression");
-    TimeDomainProgression td;
-    td.input = opt.time_domain_input;
-    td.train = opt.time_domain_train;
-    td.train.check();
-    const Eigen::Index col = torque ? model.dof_index(td.input) : model.muscle_index(td.input);
-    const auto steps = static_cast<Eigen::Index>(std::llround(opt.time_domain_duration_s / opt.time_step_s)) + 1;
-    Eigen::MatrixXd u = Eigen::MatrixXd::Zero(steps, p);
-    u.col(col) = sample(td.train, opt.time_step_s, steps);
-    td.simulation = simulate(model, u, opt.time_step_s, input);
-    const auto per = std::min<Eigen::Index>(steps, static_cast<Eigen::Index>(std::llround(1.0 / (td.train.frequency_hz * opt.time_step_s))));
-    const Eigen::MatrixXd last = td.simulation.displacement.bottomRows(per);
-    td.steady_peak_to_peak_rad = last.colwise().maxCoeff() - last.colwise().minCoeff();
-    r.time_domain = std::move(td);
-  }
+  if (wants(Analysis::time_domain)) { say("time-domain progression"); r.time_domain = time_domain_progression(c); }
+  if (wants(Analysis::impulse)) { say("impulse responses and settling times"); r.impulse = impulse_analysis(c); }
+  if (wants(Analysis::magnitude) || principles) { say("magnitude ratios over the band and resonances"); r.magnitude = magnitude_ratios(c); }
+  if (wants(Analysis::phasors)) { say("phasors at the reference frequency"); r.phasors = phasors_at_reference(c); }
+  if (wants(Analysis::magnitude_table) || principles) { say("magnitude table at the reference frequency"); r.table = magnitude_table(c); }
+  if (wants(Analysis::top_contributors) || principles) { say("largest DOF per input and largest input per DOF"); r.top = top_contributors(c); }
+  if (wants(Analysis::coupling) || principles) { say("coupling analysis"); r.coupling = coupling_analysis(c); }
+  if (wants(Analysis::sensitivity)) { say("sensitivity"); r.sensitivity = sensitivity_analysis(c); }
+  if (principles) { say("principles"); check_principles(c, r); }
 
-  if (wants(Analysis::impulse)) {
-    say("impulse responses and settling times");
-    ImpulseOptions io = opt.impulse;
-    io.input = input;
-    r.impulse = impulse_responses(model, io);
-  }
-
-  std::vector<Eigen::MatrixXd> band_mag;
-  auto band_magnitudes = [&]() -> const std::vector<Eigen::MatrixXd>& {
-    if (band_mag.empty()) {
-      const MagnitudePhase mp = magnitude_phase(sweep(model, band, input));
-      band_mag = mp.magnitude;
-    }
-    return band_mag;
-  };
-
-  if (wants(Analysis::magnitude) || wants(Analysis::principles)) {
-    say("magnitude ratios over the band and resonances");
-    MagnitudeRatios mr;
-    mr.frequencies_hz = band;
-    mr.magnitude = band_magnitudes();
-    mr.resonance_hz = resonance_frequencies(model, input);
-    mr.decreasing.resize(n, p);
-    int dec = 0, below = 0, counted = 0;
-    for (Eigen::Index i = 0; i < n; ++i)
-      for (Eigen::Index k = 0; k < p; ++k) {
-        bool d = true;
-        for (std::size_t f = 1; f < band.size(); ++f) d = d && mr.magnitude[f](i, k) < mr.magnitude[f - 1](i, k);
-        mr.decreasing(i, k) = d;
-        dec += d;
-        if (!std::isnan(mr.resonance_hz(i, k))) {
-          ++counted;
-          below += mr.resonance_hz(i, k) < opt.band_low_hz;
-        }
-      }
-    mr.decreasing_in_band_fraction = static_cast<double>(dec) / static_cast<double>(n * p);
-    mr.resonance_below_band_fraction = counted ? static_cast<double>(below) / counted : nan;
-    r.magnitude = std::move(mr);
-  }
-
-  if (wants(Analysis::phasors)) {
-    say("phasors at the reference frequency");
-    Phasors ph;
-    ph.frequency_hz = fref;
-    ph.value = transfer_matrix(model, fref, input);
-    r.phasors = std::move(ph);
-  }
-
-  if (wants(Analysis::magnitude_table) || wants(Analysis::principles)) {
-    say("magnitude table at the reference frequency");
-    MagnitudeTable t;
-    t.frequency_hz = fref;
-    t.magnitude = magnitude_at(model, input, fref);
-    t.row_mean = t.magnitude.rowwise().mean();
-    t.column_mean = t.magnitude.colwise().mean().transpose();
-    t.row_sum = t.magnitude.rowwise().sum();
-    t.distal_dof_share = share_of_rows(t.magnitude, distal);
-    if (torque) {
-      t.forearm_muscle_share = nan;
-    } else {
-      const auto forearm = indices_of(model.muscle_names(), opt.forearm_muscles);
-      double part = 0;
-      for (auto k : forearm) part += t.magnitude.col(k).sum();
-      t.forearm_muscle_share = part / t.magnitude.sum();
-    }
-    r.table = std::move(t);
-  }
-
-  if (wants(Analysis::top_contributors) || wants(Analysis::principles)) {
-    say("largest DOF per input and largest input per DOF");
-    TopContributors tc;
-    tc.frequencies_hz = band;
-    for (const auto& mag : band_magnitudes()) {
-      std::vector<std::string> per_input, per_dof;
-      for (Eigen::Index k = 0; k < p; ++k) {
-        Eigen::Index i = 0;
-        mag.col(k).maxCoeff(&i);
-        per_input.push_back(model.dof_names[static_cast<std::size_t>(i)]);
-      }
-      for (Eigen::Index i = 0; i < n; ++i) {
-        Eigen::Index k = 0;
-        mag.row(i).maxCoeff(&k);
-        per_dof.push_back(r.inputs[static_cast<std::size_t>(k)]);
-      }
-      tc.top_dof_per_input.push_back(per_input);
-      tc.top_input_per_dof.push_back(per_dof);
-    }
-    r.top = std::move(tc);
-  }
-
-  if (wants(Analysis::coupling) || wants(Analysis::principles)) {
-    say("coupling analysis");
-    CouplingAnalysis c;
-    c.frequency_hz = fref;
-    const LimbModel geometry_only = with_diagonal_inertia(model);
-    const LimbModel inertia_only = torque ? with_diagonal_damping_stiffness(model) : with_quasi_diagonal_moment_arms(model);
-    c.geometry_only_label = torque ? "I diagonal (damping and stiffness coupling only)" : "I diagonal (coupling by geometry)";
-    c.inertia_only_label = torque ? "D and K diagonal (inertial coupling only)" : "M quasi-diagonal (coupling by inertia)";
-    c.default_magnitude = magnitude_at(model, input, fref);
-    c.geometry_only = magnitude_at(geometry_only, input, fref);
-    c.inertia_only = magnitude_at(inertia_only, input, fref);
-    const auto primary = primary_dof(model, input);
-    auto tally = [&](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, bool spread_only, int& dominant, int& total,
-                     std::vector<double>& ratios) {
-      for (Eigen::Index i = 0; i < n; ++i)
-        for (Eigen::Index k = 0; k < p; ++k) {
-          if (spread_only && primary[static_cast<std::size_t>(k)] == i) continue;
-          ++total;
-          dominant += a(i, k) > b(i, k);
-          if (a(i, k) > 0 && b(i, k) > 0) ratios.push_back(a(i, k) / b(i, k));
-        }
-    };
-    {
-      int d = 0, t = 0;
-      std::vector<double> ratios;
-      tally(c.inertia_only, c.geometry_only, false, d, t, ratios);
-      c.inertia_dominant_fraction = static_cast<double>(d) / t;
-      c.median_ratio = median(ratios);
-    }
-    {
-      int d = 0, t = 0;
-      std::vector<double> ratios;
-      tally(c.inertia_only, c.geometry_only, true, d, t, ratios);
-      c.inertia_dominant_fraction_spread = t ? static_cast<double>(d) / t : nan;
-      c.median_ratio_spread = median(ratios);
-    }
-    {
-      int d = 0, t = 0;
-      std::vector<double> ratios;
-      for (double f : band) tally(magnitude_at(inertia_only, input, f), magnitude_at(geometry_only, input, f), false, d, t, ratios);
-      c.inertia_dominant_fraction_band = static_cast<double>(d) / t;
-      c.median_ratio_band = median(ratios);
-    }
-    {
-      const Eigen::MatrixXd dk = magnitude_at(with_diagonal_damping_stiffness(model), input, fref);
-      std::vector<double> change;
-      for (Eigen::Index i = 0; i < n; ++i)
-        for (Eigen::Index k = 0; k < p; ++k)
-          if (c.default_magnitude(i, k) > 0) change.push_back(std::abs(dk(i, k) - c.default_magnitude(i, k)) / c.default_magnitude(i, k));
-      c.damping_stiffness_coupling_median_change = median(change);
-    }
-    r.coupling = std::move(c);
-  }
-
-  if (wants(Analysis::sensitivity)) {
-    say("sensitivity");
-    Sensitivity s;
-    s.baseline.push_back(summarise_variant("default", model, input, fref, opt.distal_dofs));
-    if (!torque)
-      for (const auto& [t1, t2] : opt.time_constants_s) {
-        LimbModel m = model;
-        for (auto& mu : m.muscles) { mu.t1_s = t1; mu.t2_s = t2; }
-        s.time_constants.push_back(summarise_variant("t1 = " + fixed(1000 * t1, 0) + " ms, t2 = " + fixed(1000 * t2, 0) + " ms", m,
-                                                     input, fref, opt.distal_dofs));
-      }
-    for (double scale : opt.impedance_scales) {
-      for (int which = 0; which < 3; ++which) {
-        LimbModel m = model;
-        Eigen::MatrixXd& a = which == 0 ? m.inertia : which == 1 ? m.damping : m.stiffness;
-        a *= scale;
-        const char* name = which == 0 ? "I" : which == 1 ? "D" : "K";
-        s.impedance.push_back(summarise_variant(std::string(name) + " x " + fixed(scale, 2), m, input, fref, opt.distal_dofs));
-      }
-    }
-    for (const auto& pm : opt.postures) s.postures.push_back(summarise_variant(pm.label, pm.model, input, fref, opt.distal_dofs));
-    for (double w : opt.pulse_widths_s) {
-      PulseTrain t{PulseShape::triangle, opt.pulse_frequency_hz, w, 1.0, 0.0};
-      t.check();
-      s.pulse_widths.push_back(summarise_pulse("triangle " + fixed(1000 * w, 0) + " ms", model, input, t, opt.harmonics));
-    }
-    for (const auto& t : opt.pulse_shapes) {
-      t.check();
-      const bool has_width = t.shape == PulseShape::triangle || t.shape == PulseShape::rectangle;
-      s.pulse_shapes.push_back(summarise_pulse(to_string(t.shape) + (has_width ? " " + fixed(1000 * t.width_s, 0) + " ms" : ""), model,
-                                               input, t, opt.harmonics));
-    }
-    r.sensitivity = std::move(s);
-  }
-
-  if (wants(Analysis::principles)) {
-    say("principles");
-    const auto& mag = band_magnitudes();
-    const MagnitudeTable& t = *r.table;
-    PrincipleEvidence& e = r.principle_evidence;
-    e.band_low_hz = band.front();
-    e.band_high_hz = band.back();
-    e.reference_hz = fref;
-
-    // 1. Not transparent: the response filters (changes across the band) and mixes (tremor where
-    //    the input exerts no direct torque; the distribution differs from that of the torques).
-    {
-      e.summed_magnitude_ratio = mag.front().sum() / mag.back().sum();
-      Eigen::MatrixXd torque_gain = torque ? Eigen::MatrixXd(Eigen::MatrixXd::Identity(n, n))
-                                           : Eigen::MatrixXd((model.moment_arm_m * model.peak_forces_n().asDiagonal()).cwiseAbs());
-      double indirect = 0;
-      for (Eigen::Index i = 0; i < n; ++i)
-        for (Eigen::Index k = 0; k < p; ++k)
-          if (torque_gain(i, k) <= 1e-6 * torque_gain.col(k).maxCoeff()) indirect += t.magnitude(i, k);
-      e.indirect_share = indirect / t.magnitude.sum();
-      const Eigen::VectorXd torque_dist = torque_gain.rowwise().sum() / torque_gain.sum();
-      const Eigen::VectorXd tremor_dist = t.row_sum / t.row_sum.sum();
-      e.torque_tremor_distance = 0.5 * (torque_dist - tremor_dist).cwiseAbs().sum();
-      r.principles.push_back({1, e.summed_magnitude_ratio > 2.0 && e.indirect_share > 0.01 && e.torque_tremor_distance > 0.2});
-    }
-    // 2. Inertial coupling spreads more than geometric; D/K coupling little; excitation none.
-    {
-      const CouplingAnalysis& cp = *r.coupling;
-      e.inertia_dominant_fraction_spread = cp.inertia_dominant_fraction_spread;
-      e.median_ratio_spread = cp.median_ratio_spread;
-      e.inertia_dominant_fraction = cp.inertia_dominant_fraction;
-      e.median_ratio = cp.median_ratio;
-      e.inertia_dominant_fraction_band = cp.inertia_dominant_fraction_band;
-      e.median_ratio_band = cp.median_ratio_band;
-      e.damping_stiffness_coupling_median_change = cp.damping_stiffness_coupling_median_change;
-      // G1 as the response layer computes it: diagonal (one filter per muscle) unless a change to
-      // the excitation model couples the muscles, which would make this check fail.
-      const Eigen::MatrixXd g1 = transfer_matrix(model, fref, Submodel::excitation).cwiseAbs();
-      const double diagonal = g1.diagonal().maxCoeff();
-      e.excitation_offdiagonal_ratio = diagonal > 0 ? (g1 - Eigen::MatrixXd(g1.diagonal().asDiagonal())).maxCoeff() / diagonal : nan;
-      r.principles.push_back({2, cp.inertia_dominant_fraction_spread > 0.5 && cp.median_ratio_spread > 1.0 &&
-                                     cp.damping_stiffness_coupling_median_change < 0.5 && e.excitation_offdiagonal_ratio <= 1e-12});
-    }
-    // 3. Narrow spread: each input's two largest DOF carry most (over half) of its summed tremor;
-    //    spread evenly over n DOF they would carry 2/n.
-    {
-      e.inputs = static_cast<int>(p);
-      e.least_narrow_share = 1.0;
-      e.even_share = 2.0 / static_cast<double>(n);
-      for (Eigen::Index k = 0; k < p; ++k) {
-        Eigen::VectorXd col = t.magnitude.col(k);
-        const double total = col.sum();
-        std::sort(col.data(), col.data() + col.size(), std::greater<double>());
-        const double share = col.size() > 1 ? (col(0) + col(1)) / total : 1.0;
-        if (share > 0.5) ++e.narrow_inputs;
-        if (share < e.least_narrow_share) {
-          e.least_narrow_share = share;
-          e.least_narrow_input = r.inputs[static_cast<std::size_t>(k)];
-        }
-        const auto strong = (t.magnitude.col(k).array() >= 0.5 * col(0)).count();
-        if (strong > 2) e.wide_inputs.emplace_back(r.inputs[static_cast<std::size_t>(k)], static_cast<long>(strong));
-      }
-      r.principles.push_back({3, e.narrow_inputs == p});
-    }
-    // 4. Uniform input: tremor increases proximal to distal; every input's largest DOF is distal.
-    {
-      for (const auto& per_input : r.top->top_dof_per_input) {
-        bool all = true;
-        for (const auto& d : per_input) all = all && std::find(opt.distal_dofs.begin(), opt.distal_dofs.end(), d) != opt.distal_dofs.end();
-        e.all_distal_frequencies += all;
-      }
-      // Group means along the chain: shoulder, elbow, forearm and wrist.
-      auto group_mean = [&](const std::vector<std::string>& names) {
-        double s = 0;
-        int c2 = 0;
-        for (const auto& nm : names)
-          for (Eigen::Index i = 0; i < n; ++i)
-            if (model.dof_names[static_cast<std::size_t>(i)] == nm) { s += t.row_mean(i); ++c2; }
-        return c2 ? s / c2 : nan;
-      };
-      e.shoulder_mean = group_mean({"SFE", "SAA", "SIER"});
-      e.elbow_mean = group_mean({"EFE"});
-      e.distal_mean = group_mean(defaults::distal_dofs());
-      e.distal_dof_share = t.distal_dof_share;
-      e.band_frequencies = static_cast<int>(band.size());
-      const bool increasing = e.shoulder_mean < e.elbow_mean && e.elbow_mean < e.distal_mean;
-      r.principles.push_back({4, increasing && e.all_distal_frequencies == e.band_frequencies});
-    }
-  }
   if (!wants(Analysis::magnitude)) r.magnitude.reset();
   if (!wants(Analysis::magnitude_table)) r.table.reset();
   if (!wants(Analysis::top_contributors)) r.top.reset();

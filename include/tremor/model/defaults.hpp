@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
+
 #include <string>
 #include <vector>
 
@@ -49,6 +51,16 @@ constexpr double problem_band_step_hz = 0.5;
 /// Step of the objective's default frequencies (4, 5, ..., 12 Hz): each costs a solve and an
 /// adjoint on every evaluation of the optimiser's hot path.
 constexpr double objective_band_step_hz = 1.0;
+
+/// Most points a frequency grid may have (a problem file's band or the command line's --band):
+/// a band beyond it is refused before any work, since every point costs a solve per model.
+constexpr double max_grid_points = 100000;
+
+/// Points of the grid lo, lo + step, ..., hi, counted in floating point so that no extreme step
+/// or band overflows an integer (frequency_grid's tolerance of step/1000 included).
+inline double grid_point_count(double lo_hz, double hi_hz, double step_hz) {
+  return std::floor((hi_hz - lo_hz) / step_hz + 1e-3) + 1.0;
+}
 
 /// Reference frequency of the paper's tables and phasors (Hz).
 constexpr double reference_frequency_hz = 8.0;

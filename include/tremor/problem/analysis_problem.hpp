@@ -62,6 +62,13 @@ struct AnalysisProblem {
   std::string model_path;  ///< resolved relative to the problem file's folder
   LimbModel model;
   StudyOptions options;    ///< options.postures holds the loaded posture models
+  /// Every file read: the problem, its model and the posture models (a results folder must not
+  /// hold any of them, or replacing it would delete them).
+  std::vector<std::string> input_files;
 };
+
+/// The files a run must not overwrite: input_files, or the problem and its model when the reader
+/// did not list them.
+std::vector<std::string> files_read(const AnalysisProblem& problem);
 
 }  // namespace tremor

@@ -47,7 +47,14 @@ struct InterventionProblem {
   SweepSpec sweep;
   std::optional<SearchSpec> search;   ///< "candidates" and "search", for `optimise`
   std::vector<double> report_frequencies_hz;  ///< the band shown in reports
+  /// Every file read: the problem, its model and the posture models (a results folder must not
+  /// hold any of them, or replacing it would delete them).
+  std::vector<std::string> input_files;
 };
+
+/// The files a run must not overwrite: input_files, or the problem and its model when the reader
+/// did not list them.
+std::vector<std::string> files_read(const InterventionProblem& problem);
 
 /// What the placement search needs from a problem with candidates: its models (the postures, or
 /// the model alone), objective, constraints and search settings. The models are pointers into

@@ -12,8 +12,7 @@
 #include <Eigen/LU>
 
 #include <complex>
-#include <cstddef>
-#include <new>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,11 +39,22 @@ inline double angular_frequency(double frequency_hz) { return two_pi * frequency
 
 /// Diagonal of G1(jw): C_k / ((1 + j w t1_k)(1 + j w t2_k)), an m-vector (N per a.u.).
 Eigen::VectorXcd excitation_gains(const LimbModel& model, double omega_rad_s);
+/// The same without C_k: 1 / ((1 + j w t1_k)(1 + j w t2_k)), the two first-order lags of each
+/// muscle's activation (dimensionless), i.e. dG1_k/dC_k. Defined also where C_k = 0 (a muscle
+/// weakened fully), where G1 / C is not; the objectives layer's gradient in C needs it.
+Eigen::VectorXcd activation_dynamics(const LimbModel& model, double omega_rad_s);
 
 /// Dynamic stiffness Z(w) = K - w^2 I + j w D, n x n (N m/rad).
 Eigen::MatrixXcd dynamic_stiffness(const LimbModel& model, double omega_rad_s);
 
-/// Preallocated storage for repeated evaluation of one model's (or one size's) response.
+/// Preallocated storage for repeated evaluation of one model's response, the model bound once.
+///
+/// The constructor (and bind()) lays the model's K, I, D, M and muscle parameters out for the
+/// kernel: the workspace keeps its own copy of those numbers and no reference to the model, so
+/// the model may be modified or destroyed afterwards without affecting it. A changed model is
+/// not noticed: bind() it again (which reuses the storage when the sizes are unchanged, as for a
+/// loop over designs of one base model).
+///
 /// After full(), force() or impedance(), solve() reuses the factorisation of Z(w) for further
 /// right-hand sides (the derivative dG = -Z^-1 dZ G of the objectives layer needs it).
 ///
@@ -54,16 +64,28 @@ Eigen::MatrixXcd dynamic_stiffness(const LimbModel& model, double omega_rad_s);
 /// is compiled for AVX-512, AVX2 and baseline x86-64, the CPU's widest picked at first use (GCC
 /// and Clang; other compilers get a scalar build). Up to 8 DOFs the previous call's pivot order is
 /// tried first (checked, and redone with the search if it no longer holds).
+///
+/// Copyable and movable; a moved-from workspace may only be bound, assigned to or destroyed.
 class ResponseWorkspace {
  public:
   explicit ResponseWorkspace(const LimbModel& model);
+  ~ResponseWorkspace();
+  ResponseWorkspace(const ResponseWorkspace& other);
+  ResponseWorkspace& operator=(const ResponseWorkspace& other);
+  ResponseWorkspace(ResponseWorkspace&&) noexcept;
+  ResponseWorkspace& operator=(ResponseWorkspace&&) noexcept;
 
-  /// G(jw) into `out` (n x m). `out` is resized only when its size differs.
-  void full(const LimbModel& model, double omega_rad_s, Eigen::MatrixXcd& out);
+  /// Lays `model` out in place of the bound one (any size), reusing the storage where it is large
+  /// enough. Forgets the last evaluation: solve() and lu() need a new one.
+  void bind(const LimbModel& model);
+
+  /// G(jw) = G3 G2 G1 (activity to displacement) into `out` (n x m); also sets
+  /// last_excitation_gains(). `out` is resized only when its size differs.
+  void full(double omega_rad_s, Eigen::MatrixXcd& out);
   /// G3 G2 (force to displacement) into `out` (n x m).
-  void force(const LimbModel& model, double omega_rad_s, Eigen::MatrixXcd& out);
+  void force(double omega_rad_s, Eigen::MatrixXcd& out);
   /// G3 (torque to displacement) into `out` (n x n).
-  void impedance(const LimbModel& model, double omega_rad_s, Eigen::MatrixXcd& out);
+  void impedance(double omega_rad_s, Eigen::MatrixXcd& out);
 
   /// Z(w) X = rhs (n x any) by the factorisation of the last full(), force() or impedance(), into
   /// `out`. Throws std::logic_error before the first of those calls or if rhs has not n rows.
@@ -72,62 +94,14 @@ class ResponseWorkspace {
   /// Eigen's factorisation of the same Z(w), for code written against PartialPivLU. It is computed
   /// on the first call after each evaluation, a second factorisation: prefer solve().
   const Eigen::PartialPivLU<Eigen::MatrixXcd>& lu() const;
-  const Eigen::VectorXcd& last_excitation_gains() const { return gains_; }
+  /// G1's diagonal (m, N per a.u.) at the frequency of the last full(); force() and impedance()
+  /// leave it as it was.
+  const Eigen::VectorXcd& last_excitation_gains() const;
 
  private:
-  /// Cache-line-aligned storage, so that no vector load of the kernel splits across two lines.
-  template <class T>
-  struct CacheLineAllocator {
-    using value_type = T;
-    static constexpr std::align_val_t alignment{64};
-    CacheLineAllocator() = default;
-    template <class U>
-    CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {}
-    T* allocate(std::size_t count) { return static_cast<T*>(::operator new(count * sizeof(T), alignment)); }
-    void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, alignment); }
-    template <class U>
-    bool operator==(const CacheLineAllocator<U>&) const noexcept { return true; }
-  };
-  /// Blocks of 8 doubles (one cache line), the unit of every row and column operation of the kernel.
-  using Blocks = std::vector<double, CacheLineAllocator<double>>;
-  enum class RightHandSide { moment_arms_times_gains, moment_arms, identity };
-
-  void evaluate(const LimbModel& model, double omega_rad_s, RightHandSide rhs, Eigen::MatrixXcd& out);
-  /// Lays the model's matrices and muscle parameters out in blocks and remembers them.
-  void refresh_model_layout(const LimbModel& model);
-
-  // The model's matrices as last seen: to notice a change (a workspace may be handed another or a
-  // modified model on any call, so every call compares) and to rebuild Z for lu().
-  Eigen::MatrixXd seen_stiffness_, seen_inertia_, seen_damping_, seen_moment_arm_;
-  // The same in blocks padded with zeros.
-  Blocks z_source_rows_;    ///< row i: K, I, D blocks (ceil(n/8) each)
-  Blocks z_source_columns_; ///< n <= 8: column j: K, I, D blocks, rows in z_columns_order_
-  std::vector<int> z_columns_order_;
-  Blocks moment_arm_rows_;  ///< row i: M blocks (ceil(m/8))
-  Blocks identity_rows_;    ///< row i: row i of the n x n identity
-  Blocks muscle_lanes_;     ///< t1, t2, C blocks (and the muscles' values as last seen)
-
-  // The last evaluation; solve() reuses its factorisation.
-  double omega_ = 0;
-  bool factorised_ = false;
-  bool pivot_order_known_ = false;  ///< pivot_rows_ holds the last pivot order, tried first next time
-  std::size_t row_blocks_ = 0;      ///< blocks per row part (real or imaginary): Z then B
-  /// The rows of [Z | B]: storage row s has 8 row_blocks_ real doubles from 16 s row_blocks_, then
-  /// as many imaginary ones. Afterwards storage row storage_rows_[k] holds row k of U in its
-  /// columns >= k (the entries left of k are not used) or, if upper_by_columns_, storage row j
-  /// holds column j of U with U(k, j) at column k.
-  Blocks rows_;
-  bool upper_by_columns_ = false;
-  Blocks gain_blocks_;                 ///< real then imaginary blocks of G1's diagonal
-  std::vector<int> pivot_rows_;        ///< row of Z chosen as pivot at step k
-  std::vector<int> storage_rows_;      ///< storage row of step k
-  std::vector<double> lower_;          ///< multipliers of step k: real parts by storage row from
-                                       ///< 2 k lower_stride_, then imaginary parts
-  std::size_t lower_stride_ = 0;
-  std::vector<double> pivot_inverse_;  ///< (real, imaginary) of 1 / U(k, k)
-  Eigen::VectorXcd gains_;
-  mutable Eigen::PartialPivLU<Eigen::MatrixXcd> lu_;
-  mutable bool lu_current_ = false;
+  /// The kernel's layout of the bound model and the last evaluation (src/response/).
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// A submodel's complex matrix at one frequency (Hz).

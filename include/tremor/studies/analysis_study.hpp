@@ -158,21 +158,10 @@ StudyResult run_study(const LimbModel& model, const StudyOptions& options,
 
 // ---- building blocks, public for tests ---------------------------------------------------
 
-/// The model with I replaced by its diagonal.
-LimbModel with_diagonal_inertia(const LimbModel& model);
-/// The model with D and K replaced by their diagonals.
-LimbModel with_diagonal_damping_stiffness(const LimbModel& model);
-/// The model with each muscle's column of M reduced to its largest |moment arm|.
-LimbModel with_quasi_diagonal_moment_arms(const LimbModel& model);
 /// Index of the DOF of each input's largest |moment arm| (identity for torque input).
 std::vector<Eigen::Index> primary_dof(const LimbModel& model, Submodel input);
 /// Complex Fourier coefficients c_h (h = 1..H) of one period: a(t) = c_0 + sum_h 2 Re(c_h e^{j h w t}).
 /// The amplitude of harmonic h is 2 |c_h|.
 Eigen::VectorXcd pulse_harmonics(const PulseTrain& train, int harmonics, int samples_per_period = 8192);
-/// Summary of a model variant at the reference frequency for uniform input.
-VariantSummary summarise_variant(const std::string& label, const LimbModel& model, Submodel input,
-                                 double frequency_hz, const std::vector<std::string>& distal_dofs);
-/// n x inputs magnitude at a frequency for the chosen input kind.
-Eigen::MatrixXd magnitude_at(const LimbModel& model, Submodel input, double frequency_hz);
 
 }  // namespace tremor

@@ -63,7 +63,7 @@ struct EvaluationResult {
 
 /// Evaluates the problem's interventions (all together, then each alone when there are several)
 /// against the unmodified model. Throws DesignError when a design cannot be applied or makes the
-/// model unphysical, and std::invalid_argument when the problem has no interventions.
+/// model unphysical, and InputError (at /interventions) when the problem has none.
 EvaluationResult evaluate_problem(const InterventionProblem& problem);
 
 /// The objective over postures: their mean or their largest (0 for none).
