@@ -49,3 +49,22 @@ TEST_CASE("tremor optimise refuses a problem without candidates, and a bad libra
   CHECK(l.err == "tremor: error: --library: expected nlopt or ipopt, found 'cplex'\n");
   fs::remove_all(dir);
 }
+
+TEST_CASE("every shipped optimise problem: ranking.json is byte-identical at 1, 2 and 4 threads", "[optimise-cli][threads]") {
+  const std::string dir = test::temp_dir("optimise-threads");
+  for (const char* name : {"default", "inertia", "stiffness_orthosis", "utensil", "toxin", "robust_postures", "nlopt_vs_ipopt"}) {
+    const std::string problem = test::source_path(std::string("problems/") + name + ".json");
+    std::string first;
+    for (int threads : {1, 2, 4}) {
+      const std::string out = dir + "/" + name + "_" + std::to_string(threads);
+      const auto r = test::run_cli("optimise \"" + problem + "\" --out \"" + out + "\" --no-plots --quiet --threads " + std::to_string(threads));
+      INFO(name << " at " << threads << " threads: " << r.err);
+      REQUIRE(r.exit_code == 0);
+      const std::string ranking = test::read_text(out + "/ranking.json");
+      REQUIRE(!ranking.empty());
+      if (threads == 1) first = ranking;
+      else CHECK(ranking == first);
+    }
+  }
+  fs::remove_all(dir);
+}
