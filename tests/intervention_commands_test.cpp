@@ -330,3 +330,23 @@ TEST_CASE("sweep: heatmaps are drawn (PNG and SVG) with a diverging palette cent
   CHECK(fs::exists(dir + "/out/fig_sweep_hand_mass.png"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("a band of more than 100000 frequencies is refused before any work, in a problem file and in --band", "[intervention-cli]") {
+  const std::string dir = test::temp_dir("huge-band");
+  nlohmann::json j = nlohmann::json::parse(test::read_text(test::source_path("problems/evaluate_example.json")));
+  j["model"] = test::source_path("problems/models/corie2019_default.json");
+  j["report_band_hz"] = {{"low", 0}, {"high", 1e9}, {"step", 1}};
+  const std::string problem = dir + "/p.json";
+  test::write_text(problem, j.dump());
+  const auto r = test::run_cli("evaluate \"" + problem + "\" --out \"" + dir + "/out\" --quiet --no-plots");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "tremor: error: " + problem +
+                     ": /report_band_hz: expected a band of at most 100000 frequencies, found a band of 1000000001 frequencies\n");
+  CHECK_FALSE(fs::exists(dir + "/out"));
+  // On the command line, counted in floating point: a step of 1e-300 Hz cannot overflow the count.
+  const auto tiny = test::run_cli("response --model \"" + test::source_path("problems/models/corie2019_default.json") +
+                                  "\" --band 4:12:1e-300 --format csv");
+  CHECK(tiny.exit_code == 2);
+  CHECK_THAT(tiny.err, Catch::StartsWith("tremor: error: --band: expected a band of at most 100000 frequencies, found a band of "));
+  fs::remove_all(dir);
+}

@@ -25,7 +25,7 @@ std::vector<double> parse_band(const std::string& text) {
     throw UsageError("--band: expected LO:HI:STEP in Hz (for example 4:12:0.5), found '" + text + "'");
   const double points = tremor::defaults::grid_point_count(lo, hi, step);
   if (step > 0 && !(points <= tremor::defaults::max_grid_points))
-    throw UsageError("--band: expected at most 100000 frequencies, found " + std::to_string(static_cast<long long>(std::min(points, 9e18))) +
+    throw UsageError("--band: expected " + tremor::defaults::grid_limit_text() + ", found " + tremor::defaults::grid_size_text(points) +
                      " in '" + text + "'");
   try {
     return frequency_grid(lo, hi, step);

@@ -58,8 +58,7 @@ void read_band(const Node& b, StudyOptions& o) {
   if (o.band_high_hz < o.band_low_hz) b.at("high").fail("a value at least low (" + std::to_string(o.band_low_hz) + ")");
   const double points = defaults::grid_point_count(o.band_low_hz, o.band_high_hz, o.band_step_hz);
   if (!(points <= defaults::max_grid_points))
-    b.fail("a band of at most 100000 frequencies", "a band of " + std::to_string(static_cast<long long>(std::min(points, 9e18))) +
-                                                         " frequencies");
+    b.fail(defaults::grid_limit_text(), defaults::grid_size_text(points));
 }
 
 std::vector<Analysis> read_analyses(const Node& a) {

@@ -41,7 +41,7 @@ std::vector<double> read_band(const Node& b) {
   const double step = b.find("step") ? b.at("step").positive_number() : defaults::problem_band_step_hz;
   const double points = defaults::grid_point_count(lo, hi, step);
   if (!(points <= defaults::max_grid_points))
-    b.fail("a band of at most " + num(defaults::max_grid_points) + " frequencies", "a band of " + num(points) + " frequencies");
+    b.fail(defaults::grid_limit_text(), defaults::grid_size_text(points));
   return frequency_grid(lo, hi, step);
 }
 

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 
 #include <string>
@@ -61,6 +62,14 @@ constexpr double max_grid_points = 100000;
 inline double grid_point_count(double lo_hz, double hi_hz, double step_hz) {
   return std::floor((hi_hz - lo_hz) / step_hz + 1e-3) + 1.0;
 }
+
+/// "a band of N frequencies" for a refusal, N counted by grid_point_count (capped at 9e18, where
+/// a double no longer names a whole count).
+inline std::string grid_size_text(double points) {
+  return "a band of " + std::to_string(static_cast<long long>(std::min(points, 9e18))) + " frequencies";
+}
+/// "a band of at most 100000 frequencies".
+inline std::string grid_limit_text() { return "a band of at most " + std::to_string(static_cast<long long>(max_grid_points)) + " frequencies"; }
 
 /// Reference frequency of the paper's tables and phasors (Hz).
 constexpr double reference_frequency_hz = 8.0;

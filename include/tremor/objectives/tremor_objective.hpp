@@ -11,7 +11,9 @@
 #pragma once
 
 #include "tremor/interventions/intervention.hpp"
+#include "tremor/model/defaults.hpp"
 #include "tremor/model/limb_model.hpp"
+#include "tremor/response/frequency_response.hpp"
 
 #include <Eigen/Core>
 
@@ -46,7 +48,9 @@ struct TremorObjectiveSpec {
   Eigen::VectorXd output_weights;   ///< one weight per output (DOF or hand axis); empty = distal DOF / all hand axes
   std::vector<std::string> output_names;  ///< filled by resolve()
   FrequencyAggregation aggregation = FrequencyAggregation::mean;
-  std::vector<double> frequencies_hz{4, 5, 6, 7, 8, 9, 10, 11, 12};
+  /// Default: the tremor band every defaults::objective_band_step_hz (4, 5, ..., 12 Hz).
+  std::vector<double> frequencies_hz =
+      frequency_grid(defaults::tremor_band_low_hz, defaults::tremor_band_high_hz, defaults::objective_band_step_hz);
   std::vector<double> frequency_weights;  ///< for weighted; normalised
   double smooth_max_power = 8.0;
 };
