@@ -41,7 +41,8 @@ std::string write_problem(const std::string& dir, const std::string& name, const
                           const std::string& model = default_model) {
   const std::string path = dir + "/" + name + ".json";
   test::write_text(path, "{\n  \"format\": \"tremor-intervention-problem/1\",\n  \"name\": \"" + name + "\",\n  \"model\": \"" + model +
-                             "\",\n  \"interventions\": " + interventions + "\n}\n");
+                             "\",\n  \"objective\": {\"output\": {\"dofs\": [\"FPS\", \"WFE\", \"WRUD\"]}, \"frequency\": {\"aggregation\": \"mean\", "
+                             "\"band_hz\": {\"low\": 4, \"high\": 12, \"step\": 1}}},\n  \"interventions\": " + interventions + "\n}\n");
   return path;
 }
 
@@ -77,7 +78,7 @@ TEST_CASE("evaluate: evaluation.json has the documented keys and the library's n
   CHECK(r.err.empty());
   const json j = read_json(dir + "/out/evaluation.json");
   CHECK(j.at("format") == "tremor-evaluation-result/1");
-  for (const char* key : {"problem", "objective", "constraints_spec", "dofs", "report_frequencies_hz", "hand_axes", "baseline", "designs"})
+  for (const char* key : {"problem", "objective", "constraints_spec", "dofs", "report_frequencies_hz", "baseline", "designs"})
     CHECK(j.contains(key));
   const InterventionProblem p = load_intervention_problem(problem_path);
   const DesignEvaluator ev(DesignMap(p.model, p.design), p.objective, p.constraints);
@@ -126,7 +127,8 @@ TEST_CASE("evaluate: evaluation.json has the documented keys and the library's n
   CHECK(all["tremor_after_rad"][5][16].get<double>() == Approx(t(5, 16)).epsilon(1e-12));  // WFE at 8 Hz
   CHECK(all["tremor_band_mean_after_rad"][5].get<double>() == Approx(t.row(5).mean()).epsilon(1e-12));
   CHECK(j["baseline"]["tremor_band_mean_rad"].size() == 7);
-  CHECK(j["baseline"]["hand_tremor_mm"].size() == 3);
+  CHECK(j["baseline"]["hand_tremor_mm"].size() == nf);  // the hand: one output, every report frequency
+  CHECK(j["baseline"]["hand_tremor_band_mean_mm"].is_number());
   // tremor.csv: one row per design, DOF and frequency.
   const auto csv = lines_of(test::read_text(dir + "/out/tremor.csv"));
   CHECK(csv.front() == "design,dof,frequency_hz,tremor_before_mrad,tremor_after_mrad,ratio");

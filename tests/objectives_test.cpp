@@ -211,3 +211,53 @@ TEST_CASE("a design that makes the model unphysical is refused, not evaluated", 
   reversed.interventions[0].variables[0].upper = 1.0;
   CHECK_THROWS_WITH(DesignMap(base, reversed), "joint_impedance@WFE.damping: bounds reversed (lower 2.000000 > upper 1.000000)");
 }
+
+TEST_CASE("hand tremor does not depend on the frame of the hand Jacobian", "[objectives][hand]") {
+  const LimbModel base = load_model(test::source_path("problems/models/corie2019_default.json"));
+  REQUIRE(base.hand_jacobian.has_value());
+  // A proper rotation about an oblique axis (Rodrigues), applied to the translational rows.
+  const Eigen::Vector3d axis = Eigen::Vector3d(1.0, -2.0, 0.5).normalized();
+  const double angle = 0.7;
+  Eigen::Matrix3d k;
+  k << 0, -axis.z(), axis.y(), axis.z(), 0, -axis.x(), -axis.y(), axis.x(), 0;
+  const Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity() + std::sin(angle) * k + (1 - std::cos(angle)) * k * k;
+  REQUIRE((rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).norm() < 1e-14);
+  LimbModel rotated = base;
+  rotated.hand_jacobian->topRows(3) = rotation * base.hand_jacobian->topRows(3);
+  Design design;
+  design.interventions = {joint("WFE", {"damping", "stiffness"}), hand_mass(), toxin("ECU")};
+  Eigen::VectorXd x(design.variable_count());
+  x << 0.05, 0.3, 0.4, 0.3;
+  for (PhaseAssumption ph : {PhaseAssumption::sum, PhaseAssumption::rms, PhaseAssumption::given}) {
+    TremorObjectiveSpec spec;
+    spec.phases = ph;
+    spec.hand_output = true;
+    if (ph == PhaseAssumption::given) spec.input_phase_rad = Eigen::VectorXd::LinSpaced(base.muscle_count(), 0.0, 3.0);
+    const DesignEvaluator original(DesignMap(base, design), spec), turned(DesignMap(rotated, design), spec);
+    Eigen::VectorXd g1, g2;
+    const double v1 = original.objective(x, &g1), v2 = turned.objective(x, &g2);
+    INFO(to_string(ph));
+    CHECK(original.spec().output_names == std::vector<std::string>{"hand"});
+    CHECK(v2 == Approx(v1).epsilon(1e-12));
+    CHECK((g2 - g1).norm() <= 1e-12 * g1.norm());
+    // The frame-dependent sum of axis magnitudes would have changed: the rotation is not trivial.
+    const Eigen::MatrixXcd g = transfer_matrix(base, 6.0, Submodel::full);
+    const Eigen::MatrixXcd y1 = (1000.0 * base.hand_jacobian->topRows(3)).cast<Complex>() * g;
+    const Eigen::MatrixXcd y2 = (1000.0 * rotated.hand_jacobian->topRows(3)).cast<Complex>() * g;
+    CHECK(std::abs(y1.cwiseAbs().sum() - y2.cwiseAbs().sum()) > 1e-3 * y1.cwiseAbs().sum());
+  }
+}
+
+TEST_CASE("hand tremor under sum is the sum over muscles of the length of each displacement vector", "[objectives][hand]") {
+  const LimbModel base = load_model(test::source_path("problems/models/corie2019_default.json"));
+  TremorObjectiveSpec spec;
+  spec.hand_output = true;
+  spec.aggregation = FrequencyAggregation::single;
+  spec.frequencies_hz = {6.0};
+  const DesignEvaluator ev(DesignMap(base, Design{}), spec);
+  // Independent route: G(jw) from the direct solve, times 1000 Jv, then column norms.
+  const Eigen::MatrixXcd y = (1000.0 * base.hand_jacobian->topRows(3)).cast<Complex>() * transfer_matrix(base, 6.0, Submodel::full);
+  double expected = 0;
+  for (Eigen::Index k = 0; k < y.cols(); ++k) expected += y.col(k).norm();
+  CHECK(ev.objective(Eigen::VectorXd()) == Approx(expected).epsilon(1e-10));
+}

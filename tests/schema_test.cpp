@@ -204,6 +204,9 @@ TEST_CASE("the intervention-problem schema rejects what the parser rejects, with
       {"a float for an integer", [](json& d) { d[ptr("/search/multistart")] = 3.5; },
        "/search/multistart: expected type \"integer\", found 3.5"},
       {"a missing required key", [](json& d) { d.erase("model"); }, ": missing required key model"},
+      {"no objective", [](json& d) { d.erase("objective"); }, ": missing required key objective"},
+      {"an objective without its frequency", [](json& d) { erase_at(d, "/objective/frequency"); },
+       "/objective: missing required key frequency"},
       {"a missing band limit", [](json& d) { erase_at(d, "/constraints/voluntary/band_hz/low"); },
        "/constraints/voluntary/band_hz: missing required key low"},
       {"a bad enum value", [](json& d) { d[ptr("/objective/phases")] = "median"; },
@@ -288,11 +291,12 @@ TEST_CASE("the intervention-problem schema accepts the alternatives the parser a
          d["reference_answer"] = 42;
        }, ""},
       {"every optimiser and search setting", [](json& d) {
-         d[ptr("/search/optimiser")] = {{"library", "ipopt"}, {"algorithm", "LD_MMA"}, {"local_algorithm", "LD_LBFGS"},
-                                        {"relative_tolerance", 1e-6}, {"constraint_tolerance", 1e-8}, {"max_evaluations", 10},
-                                        {"verbose", false}};
+         d[ptr("/search/optimiser")] = {{"library", "nlopt"}, {"algorithm", "LD_MMA"}, {"local_algorithm", "LD_LBFGS"},
+                                        {"relative_tolerance", 1e-6}, {"max_evaluations", 10}, {"verbose", false}};
+         d[ptr("/constraints/tolerance")] = 1e-8;
          d[ptr("/search/threads")] = 1;
        }, ""},
+      {"the Ipopt library", [](json& d) { d[ptr("/search/optimiser")] = {{"library", "ipopt"}, {"max_evaluations", 10}}; }, ""},
   };
   check_acceptances(schema, base, variants, load_intervention, "schema-intervention-ok");
 }

@@ -5,6 +5,7 @@
 #include "tremor/optimise/placement_search.hpp"
 #include "tremor/report/ranking_report.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -36,7 +37,14 @@ Command add_optimise(CLI::App& app) {
               if (o->library != "nlopt" && o->library != "ipopt") throw UsageError("--library: expected nlopt or ipopt, found '" + o->library + "'");
               problem.search->optimiser.library = o->library;
             }
-            if (!o->algorithm.empty()) problem.search->optimiser.algorithm = o->algorithm;
+            if (!o->algorithm.empty()) {
+              if (problem.search->optimiser.library == "ipopt")
+                throw UsageError("--algorithm: expected no NLopt algorithm with the Ipopt library, found '" + o->algorithm + "'");
+              if (!known_nlopt_algorithm(o->algorithm))
+                throw UsageError("--algorithm: expected an NLopt algorithm name (offered: " + nlopt_algorithm_list() + "), found '" +
+                                 o->algorithm + "'");
+              problem.search->optimiser.algorithm = o->algorithm;
+            }
             if (o->threads > 0) problem.search->threads = o->threads;
             const std::string out = o->out.empty() ? "results/" + problem.name : o->out;
             const std::vector<std::string> inputs = files_read(problem);
@@ -66,8 +74,12 @@ Command add_optimise(CLI::App& app) {
               std::cerr << "\n";
               if (const PlacementResult* best = study.best_placement())
                 std::cerr << "optimise: best " << best->label << ", objective reduced by " << best->reduction_percent << "%\n";
-              std::cerr << "optimise: " << result.placements.size() << " placements, " << result.evaluations << " evaluations, wrote "
-                        << folder.target().string() << " in " << seconds << " s\n";
+              else
+                std::cerr << "optimise: no placement reduces tremor within the constraints\n";
+              const auto ranked = std::count_if(result.placements.begin(), result.placements.end(), [](const PlacementResult& p) { return p.ranked(); });
+              std::cerr << "optimise: " << result.placements.size() << " placements (" << ranked << " ranked, "
+                        << result.placements.size() - static_cast<std::size_t>(ranked) << " outside the constraints or failed), "
+                        << result.evaluations << " evaluations, wrote " << folder.target().string() << " in " << seconds << " s\n";
             }
             return 0;
           }};

@@ -2,9 +2,12 @@
 
 #include "json_reader.hpp"
 #include "tremor/io/model_io.hpp"
+#include "tremor/optimise/optimiser.hpp"
+#include "tremor/optimise/placement_search.hpp"
 #include "tremor/response/frequency_response.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -165,6 +168,8 @@ void read_objective_output(const Node& out, const LimbModel& model, TremorObject
       check_place(item, InterventionKind::joint_impedance, it.key(), model);
       s.output_weights(model.dof_index(it.key())) = item.non_negative_number();
     }
+  } else {
+    out.fail("where tremor is measured: \"hand_mm\": true, \"dofs\" or \"dof_weights\"");
   }
 }
 
@@ -210,8 +215,15 @@ TremorObjectiveSpec read_objective(const Node& node, const LimbModel& model) {
   }
   if (auto in = node.find("input")) read_objective_input(*in, model, s);
   else if (s.phases == PhaseAssumption::given) node.fail("an \"input\" with \"phases_deg\" for the given phase assumption", "none");
-  if (auto out = node.find("output")) read_objective_output(*out, model, s);
-  if (auto f = node.find("frequency")) read_objective_frequency(*f, s);
+  for (const char* key : {"output", "frequency"})
+    if (!node.has(key))
+      node.fail(std::string("an objective with its \"") + key + "\" (" +
+                    (key == std::string("output") ? "hand_mm, dofs or dof_weights: where tremor is measured"
+                                                  : "aggregation and frequency_hz or band_hz: when") +
+                    "; the answer depends on it, so there is no default)",
+                "no \"" + std::string(key) + "\"");
+  read_objective_output(node.at("output"), model, s);
+  read_objective_frequency(node.at("frequency"), s);
   try {
     return resolve(s, model);
   } catch (const std::invalid_argument& e) {  // sizes or a hand output that do not fit the model
@@ -220,8 +232,9 @@ TremorObjectiveSpec read_objective(const Node& node, const LimbModel& model) {
 }
 
 ConstraintSpec read_constraints(const Node& node) {
-  node.allow_only({"voluntary", "max_added_mass_kg", "max_weakness_N"});
+  node.allow_only({"voluntary", "max_added_mass_kg", "max_weakness_N", "tolerance"});
   ConstraintSpec c;
+  if (auto t = node.find("tolerance")) c.tolerance = t->positive_number();
   if (auto v = node.find("voluntary")) {
     v->allow_only({"band_hz", "max_loss"});
     VoluntaryConstraint vc;
@@ -252,16 +265,23 @@ std::vector<std::string> read_places(const Node& node, const char* key, Interven
 }
 
 OptimiserSpec read_optimiser(const Node& node) {
-  node.allow_only({"library", "algorithm", "local_algorithm", "relative_tolerance", "constraint_tolerance", "max_evaluations", "verbose"});
+  if (auto t = node.find("constraint_tolerance"))
+    t->fail("no constraint_tolerance here: the one feasibility tolerance of the problem is /constraints/tolerance",
+            "a constraint_tolerance under the optimiser");
+  node.allow_only({"library", "algorithm", "local_algorithm", "relative_tolerance", "max_evaluations", "verbose"});
   OptimiserSpec o;
   if (auto l = node.find("library")) {
     o.library = l->string();
     if (o.library != "nlopt" && o.library != "ipopt") l->fail("\"nlopt\" or \"ipopt\"");
   }
-  if (auto a = node.find("algorithm")) o.algorithm = a->string();
-  if (auto a = node.find("local_algorithm")) o.local_algorithm = a->string();
+  for (const char* key : {"algorithm", "local_algorithm"}) {
+    const std::optional<Node> a = node.find(key);
+    if (!a) continue;
+    if (o.library == "ipopt") a->fail("no NLopt algorithm with the Ipopt library (Ipopt has its own interior-point method)");
+    if (!known_nlopt_algorithm(a->string())) a->fail("an NLopt algorithm name (offered: " + nlopt_algorithm_list() + ")");
+    (key == std::string("algorithm") ? o.algorithm : o.local_algorithm) = a->string();
+  }
   if (auto t = node.find("relative_tolerance")) o.relative_tolerance = t->positive_number();
-  if (auto t = node.find("constraint_tolerance")) o.constraint_tolerance = t->positive_number();
   if (auto e = node.find("max_evaluations")) {
     const long v = e->integer();
     if (v < 1) e->fail("a positive integer");
@@ -395,6 +415,16 @@ std::optional<SearchSpec> read_search_spec(const Node& root, const InterventionP
     std::set<std::string> names;
     for (std::size_t i = 0; i < cs->size(); ++i) s.candidates.push_back(read_candidate(cs->at(i), p, names));
     if (auto se = root.find("search")) read_search(*se, s);
+    // Count the work before any of it: a combinatorial explosion is refused with its size.
+    const double count = placement_count(s);
+    if (!(count <= defaults::max_placements)) {
+      const Node where = root.find("search") && root.at("search").has("max_devices") ? root.at("search").at("max_devices") : *cs;
+      char found[96];
+      std::snprintf(found, sizeof found, count < 1e15 ? "%.0f placements" : "%.3g placements", count);
+      where.fail("a search of at most " + std::to_string(static_cast<long>(defaults::max_placements)) +
+                     " placements (fewer candidates, places, max_places or max_devices)",
+                 found);
+    }
     return s;
   }
   if (auto se = root.find("search")) se->fail("a \"candidates\" list to go with \"search\"", "no candidates");
@@ -432,7 +462,11 @@ InterventionProblem load_intervention_problem(const std::string& path) {
   p.model = load_model(p.model_path);
   p.input_files = {p.path, p.model_path};
   if (auto ps = root.find("postures")) read_postures(*ps, p);
-  p.objective = root.find("objective") ? read_objective(root.at("objective"), p.model) : resolve(TremorObjectiveSpec{}, p.model);
+  // The question is the user's to ask: no default objective (where tremor is measured, and at
+  // which frequencies, changes the answer).
+  if (!root.has("objective"))
+    root.fail("an \"objective\" (its \"output\": where tremor is measured, and its \"frequency\": at which frequencies)", "none");
+  p.objective = read_objective(root.at("objective"), p.model);
   if (auto c = root.find("constraints")) p.constraints = read_constraints(*c);
   if (auto ivs = root.find("interventions"))
     for (std::size_t i = 0; i < ivs->size(); ++i) p.design.interventions.push_back(read_intervention(ivs->at(i), p));

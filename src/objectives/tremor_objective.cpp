@@ -47,6 +47,26 @@ std::string to_string(FrequencyAggregation a) {
   return "?";
 }
 
+ConstraintState constraint_state(double value, double tolerance) {
+  if (!(value <= tolerance)) return ConstraintState::violated;  // NaN too
+  return value < -tolerance ? ConstraintState::satisfied : ConstraintState::active;
+}
+
+std::string to_string(ConstraintState state) {
+  switch (state) {
+    case ConstraintState::satisfied: return "satisfied";
+    case ConstraintState::active: return "active";
+    case ConstraintState::violated: return "violated";
+  }
+  return "?";
+}
+
+bool within_tolerance(const Eigen::VectorXd& values, double tolerance) {
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    if (constraint_state(values(i), tolerance) == ConstraintState::violated) return false;
+  return true;
+}
+
 TremorObjectiveSpec resolve(const TremorObjectiveSpec& in, const LimbModel& model) {
   TremorObjectiveSpec s = in;
   const Eigen::Index m = model.muscle_count();
@@ -60,8 +80,8 @@ TremorObjectiveSpec resolve(const TremorObjectiveSpec& in, const LimbModel& mode
   }
   if (s.hand_output) {
     if (!model.hand_jacobian) throw std::invalid_argument("hand output needs a model with a hand Jacobian ('" + model.name + "' has none)");
-    s.output_names = {"hand_x", "hand_y", "hand_z"};
-    if (s.output_weights.size() == 0) s.output_weights = Eigen::VectorXd::Ones(3);
+    s.output_names = {"hand"};
+    if (s.output_weights.size() == 0) s.output_weights = Eigen::VectorXd::Ones(1);
   } else {
     s.output_names = model.dof_names;
     if (s.output_weights.size() == 0) {
@@ -122,37 +142,48 @@ void evaluate_frequency(const LimbModel& model, const TremorObjectiveSpec& s, co
   const Eigen::MatrixXcd y = p.cast<Complex>() * t.g;
   const Eigen::Index r = y.rows();
   const Eigen::VectorXd& a = s.input_amplitude;
-  t.tremor.resize(r);
+  // The outputs: each DOF on its own, or the hand's three axes as one output (a displacement
+  // vector, measured by its Euclidean length so that the frame's orientation does not matter).
+  const Eigen::Index groups = s.hand_output ? 1 : r, rows = s.hand_output ? r : 1;
+  t.tremor.resize(groups);
   if (weights) t.weight.setZero(r, m);
-  for (Eigen::Index i = 0; i < r; ++i) {
+  for (Eigen::Index g = 0; g < groups; ++g) {
+    const Eigen::Index top = g * rows;
+    const double wg = s.output_weights(g);
+    // |Y_k| of one output: the modulus for a DOF, the Euclidean norm of the complex 3-vector at the hand.
+    auto amplitude = [&](Eigen::Index k) { return rows == 1 ? std::abs(y(top, k)) : y.block(top, k, rows, 1).norm(); };
     switch (s.phases) {
       case PhaseAssumption::sum: {
         double sum = 0;
         for (Eigen::Index k = 0; k < m; ++k) {
-          const double mag = std::abs(y(i, k));
+          const double mag = amplitude(k);
           sum += a(k) * mag;
-          if (weights && mag > 0) t.weight(i, k) = s.output_weights(i) * a(k) * std::conj(y(i, k)) / mag;
+          if (weights && mag > 0)
+            for (Eigen::Index i = top; i < top + rows; ++i) t.weight(i, k) = wg * a(k) * std::conj(y(i, k)) / mag;
         }
-        t.tremor(i) = sum;
+        t.tremor(g) = sum;
         break;
       }
       case PhaseAssumption::rms: {
         double sq = 0;
-        for (Eigen::Index k = 0; k < m; ++k) sq += a(k) * a(k) * std::norm(y(i, k));
+        for (Eigen::Index k = 0; k < m; ++k) sq += a(k) * a(k) * y.block(top, k, rows, 1).squaredNorm();
         const double root = std::sqrt(sq);
-        t.tremor(i) = root;
+        t.tremor(g) = root;
         if (weights && root > 0)
-          for (Eigen::Index k = 0; k < m; ++k) t.weight(i, k) = s.output_weights(i) * a(k) * a(k) * std::conj(y(i, k)) / root;
+          for (Eigen::Index k = 0; k < m; ++k)
+            for (Eigen::Index i = top; i < top + rows; ++i) t.weight(i, k) = wg * a(k) * a(k) * std::conj(y(i, k)) / root;
         break;
       }
       case PhaseAssumption::given: {
-        Complex total = 0;
-        for (Eigen::Index k = 0; k < m; ++k) total += y(i, k) * a(k) * std::polar(1.0, s.input_phase_rad(k));
-        const double mag = std::abs(total);
-        t.tremor(i) = mag;
+        Eigen::VectorXcd total = Eigen::VectorXcd::Zero(rows);
+        for (Eigen::Index k = 0; k < m; ++k)
+          for (Eigen::Index i = 0; i < rows; ++i) total(i) += y(top + i, k) * a(k) * std::polar(1.0, s.input_phase_rad(k));
+        const double mag = rows == 1 ? std::abs(total(0)) : total.norm();
+        t.tremor(g) = mag;
         if (weights && mag > 0)
           for (Eigen::Index k = 0; k < m; ++k)
-            t.weight(i, k) = s.output_weights(i) * std::conj(total) / mag * a(k) * std::polar(1.0, s.input_phase_rad(k));
+            for (Eigen::Index i = 0; i < rows; ++i)
+              t.weight(top + i, k) = wg * std::conj(total(i)) / mag * a(k) * std::polar(1.0, s.input_phase_rad(k));
         break;
       }
     }
@@ -175,7 +206,7 @@ bool touches_impedance(const ModelDirection& d) {
 
 Eigen::MatrixXd tremor_per_output(const LimbModel& model, const TremorObjectiveSpec& spec, const std::vector<double>& freqs) {
   const Eigen::MatrixXd p = output_map_of(model, spec);
-  Eigen::MatrixXd out(p.rows(), static_cast<Eigen::Index>(freqs.size()));
+  Eigen::MatrixXd out(spec.hand_output ? 1 : p.rows(), static_cast<Eigen::Index>(freqs.size()));  // the hand is one output
   ResponseWorkspace ws(model);
   FrequencyTerms t;
   for (std::size_t f = 0; f < freqs.size(); ++f) {

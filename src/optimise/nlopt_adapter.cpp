@@ -125,9 +125,7 @@ OptimiserResult minimise_nlopt(const OptimisationProblem& p, const OptimiserSpec
   const nlopt_algorithm algorithm = nlopt_algorithm_from_string(spec.algorithm.c_str());
   if (static_cast<int>(algorithm) < 0) {
     r.status = OptimiserStatus::invalid_input;
-    std::string list;
-    for (const auto& a : offered_nlopt_algorithms()) list += (list.empty() ? "" : ", ") + a;
-    r.message = "unknown NLopt algorithm '" + spec.algorithm + "' (offered: " + list + ")";
+    r.message = "unknown NLopt algorithm '" + spec.algorithm + "' (offered: " + nlopt_algorithm_list() + ")";
     return r;
   }
   const bool constrained = p.constraint_count > 0 || p.equality_count > 0;
@@ -206,3 +204,15 @@ OptimiserResult minimise_nlopt(const OptimisationProblem& p, const OptimiserSpec
 }
 
 }  // namespace tremor::optimise_detail
+
+namespace tremor {
+
+bool known_nlopt_algorithm(const std::string& name) { return static_cast<int>(nlopt_algorithm_from_string(name.c_str())) >= 0; }
+
+std::string nlopt_algorithm_list() {
+  std::string list;
+  for (const auto& a : offered_nlopt_algorithms()) list += (list.empty() ? "" : ", ") + a;
+  return list;
+}
+
+}  // namespace tremor

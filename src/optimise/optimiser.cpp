@@ -40,14 +40,88 @@ std::vector<std::string> offered_nlopt_algorithms() {
   return {"LN_BOBYQA", "LN_COBYLA", "LD_MMA", "LD_SLSQP", "LD_LBFGS", "GN_DIRECT_L", "GN_CRS2_LM", "G_MLSL_LDS"};
 }
 
-OptimiserResult minimise(const OptimisationProblem& problem, const OptimiserSpec& spec) {
-  problem.check();
+namespace {
+
+OptimiserResult minimise_with_library(const OptimisationProblem& problem, const OptimiserSpec& spec) {
   if (spec.library == "ipopt") return optimise_detail::minimise_ipopt(problem, spec);
   if (spec.library == "nlopt") return optimise_detail::minimise_nlopt(problem, spec);
   OptimiserResult r;
   r.status = OptimiserStatus::invalid_input;
   r.message = "unknown optimiser library '" + spec.library + "' (expected nlopt or ipopt)";
   r.x = problem.start;
+  return r;
+}
+
+/// The problem over its free variables only, the fixed ones (lower == upper) held at their value:
+/// solvers divide by a bound's width, and a fixed amount is a valid design.
+struct ReducedProblem {
+  std::vector<Eigen::Index> free;
+  Eigen::VectorXd fixed_x;  ///< a full point holding the fixed values
+
+  Eigen::VectorXd full(const Eigen::VectorXd& z) const {
+    Eigen::VectorXd x = fixed_x;
+    for (std::size_t i = 0; i < free.size(); ++i) x(free[i]) = z(static_cast<Eigen::Index>(i));
+    return x;
+  }
+  Eigen::VectorXd reduce(const Eigen::VectorXd& x) const {
+    Eigen::VectorXd z(static_cast<Eigen::Index>(free.size()));
+    for (std::size_t i = 0; i < free.size(); ++i) z(static_cast<Eigen::Index>(i)) = x(free[i]);
+    return z;
+  }
+  Eigen::MatrixXd columns(const Eigen::MatrixXd& j) const {
+    Eigen::MatrixXd out(j.rows(), static_cast<Eigen::Index>(free.size()));
+    for (std::size_t i = 0; i < free.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = j.col(free[i]);
+    return out;
+  }
+  std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&, Eigen::MatrixXd*)> wrap(
+      const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&, Eigen::MatrixXd*)>& f) const {
+    if (!f) return {};
+    return [this, f](const Eigen::VectorXd& z, Eigen::VectorXd& values, Eigen::MatrixXd* jacobian) {
+      Eigen::MatrixXd j;
+      f(full(z), values, jacobian ? &j : nullptr);
+      if (jacobian) *jacobian = columns(j);
+    };
+  }
+};
+
+}  // namespace
+
+OptimiserResult minimise(const OptimisationProblem& problem, const OptimiserSpec& spec) {
+  problem.check();
+  ReducedProblem reduced;
+  reduced.fixed_x = problem.start.cwiseMax(problem.lower).cwiseMin(problem.upper);
+  for (Eigen::Index i = 0; i < problem.start.size(); ++i)
+    if (problem.lower(i) < problem.upper(i)) reduced.free.push_back(i);
+    else reduced.fixed_x(i) = problem.lower(i);
+  if (static_cast<Eigen::Index>(reduced.free.size()) == problem.start.size()) return minimise_with_library(problem, spec);
+  if (reduced.free.empty()) {  // nothing to optimise: the design is its bounds
+    OptimiserResult r;
+    r.status = OptimiserStatus::converged;
+    r.message = "every amount is fixed by its bounds (lower = upper): evaluated, not optimised";
+    r.algorithm = "none";
+    r.x = reduced.fixed_x;
+    optimise_detail::finish(problem, r);  // f and c at the fixed point (a failure becomes a status)
+    r.objective_start = r.objective;
+    r.evaluations = 1;
+    return r;
+  }
+  OptimisationProblem small;
+  small.lower = reduced.reduce(problem.lower);
+  small.upper = reduced.reduce(problem.upper);
+  small.start = reduced.reduce(problem.start.cwiseMax(problem.lower).cwiseMin(problem.upper));
+  small.objective = [&](const Eigen::VectorXd& z, Eigen::VectorXd* gradient) {
+    Eigen::VectorXd g;
+    const double v = problem.objective(reduced.full(z), gradient ? &g : nullptr);
+    if (gradient) *gradient = reduced.reduce(g);
+    return v;
+  };
+  small.constraint_count = problem.constraint_count;
+  small.constraints = reduced.wrap(problem.constraints);
+  small.constraint_names = problem.constraint_names;
+  small.equality_count = problem.equality_count;
+  small.equalities = reduced.wrap(problem.equalities);
+  OptimiserResult r = minimise_with_library(small, spec);
+  r.x = reduced.full(r.x.size() == small.start.size() ? r.x : small.start);
   return r;
 }
 

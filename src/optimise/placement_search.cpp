@@ -1,5 +1,7 @@
 #include "tremor/optimise/placement_search.hpp"
 
+#include "tremor/model/defaults.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -8,8 +10,11 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <random>
+#include <stdexcept>
 #include <thread>
+#include <tuple>
 
 namespace tremor {
 
@@ -46,7 +51,30 @@ std::vector<std::vector<std::size_t>> subsets(std::size_t n, std::size_t k) {
 
 }  // namespace
 
+double placement_count(const SearchSpec& spec) {
+  // e[j]: the number of ways to place j distinct candidates (elementary symmetric sums of the
+  // candidates' option counts), all in floating point so that no count can overflow.
+  const auto most = static_cast<std::size_t>(std::max(0, spec.max_devices));
+  std::vector<double> e(most + 1, 0.0);
+  e[0] = 1.0;
+  for (const auto& c : spec.candidates) {
+    const double n = static_cast<double>(c.places.size());
+    const int k = c.kind == InterventionKind::muscle_gain ? c.max_places : 1;
+    double options = 0, binomial = 1;  // sum over s = 1..k of C(n, s)
+    for (int size = 1; size <= k && size <= n; ++size) {
+      binomial *= (n - size + 1) / size;
+      options += binomial;
+    }
+    for (std::size_t j = most; j >= 1; --j) e[j] += e[j - 1] * options;
+  }
+  double total = 0;
+  for (std::size_t j = 1; j <= most; ++j) total += e[j];
+  return total;
+}
+
 std::vector<Placement> enumerate_placements(const SearchSpec& spec) {
+  if (!(placement_count(spec) <= defaults::max_placements))
+    throw std::invalid_argument("enumerate_placements: " + std::to_string(placement_count(spec)) + " placements, beyond the limit");
   // Options per candidate: its place sets.
   std::vector<std::vector<std::vector<std::string>>> options;
   for (const auto& c : spec.candidates) {
@@ -179,6 +207,41 @@ Eigen::VectorXd mean_output_tremor(const std::vector<const LimbModel*>& models, 
   return sum / static_cast<double>(models.size());
 }
 
+/// The amounts of `design` at `fraction` of the way from its lower toward its upper bounds, pulled
+/// back toward the lower bounds (halving the fraction) until the constraints hold; nullopt when
+/// no such point is found (the lower bounds themselves infeasible, say).
+std::optional<Eigen::VectorXd> feasible_probe(const PostureSetEvaluator& ev, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                                              double fraction, double tolerance) {
+  Eigen::VectorXd c;
+  for (int halving = 0; halving < 40; ++halving, fraction /= 2) {
+    const Eigen::VectorXd probe = lower + fraction * (upper - lower);
+    if (ev.constraint_count() == 0) return probe;
+    ev.constraints(probe, c, nullptr);
+    if (within_tolerance(c, tolerance)) return probe;
+  }
+  return std::nullopt;
+}
+
+/// Harmful: no feasible amount lowers the objective. The optimiser's own feasible optimum is no
+/// better than no intervention, and every feasible probe (10%, 50% and 100% of the range, each
+/// pulled back into the feasible set) raises the objective; an infeasible result is not judged.
+void assess_harm(const PostureSetEvaluator& ev, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, double baseline,
+                 double tolerance, PlacementResult& r) {
+  double worst_increase = 0;
+  bool all_worse = true;
+  int probes = 0;
+  for (double fraction : {0.1, 0.5, 1.0}) {
+    const std::optional<Eigen::VectorXd> probe = feasible_probe(ev, lower, upper, fraction, tolerance);
+    if (!probe) continue;
+    ++probes;
+    const double v = ev.objective(*probe);
+    worst_increase = std::max(worst_increase, 100.0 * (v / baseline - 1.0));
+    all_worse = all_worse && v > baseline * (1 + 1e-9);
+  }
+  r.worst_increase_percent = worst_increase;
+  r.harmful = r.ranked() && probes > 0 && all_worse && r.reduction_percent <= 1e-6;
+}
+
 }  // namespace
 
 PlacementResult optimise_placement(const SearchInputs& in, const Placement& placement, std::size_t index, double baseline) {
@@ -193,6 +256,12 @@ PlacementResult optimise_placement(const SearchInputs& in, const Placement& plac
   // problem's seed and the placement's index, so threads do not change the answer.
   std::mt19937_64 rng(in.search.seed * 1000003ULL + index);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  // One feasibility rule, the problem's: a start counts when its constraints are within the
+  // tolerance, and the optimiser is given that same tolerance.
+  const double tolerance = in.constraints.tolerance;
+  auto acceptable = [&](const OptimiserResult& o) {
+    return usable(o.status) && std::isfinite(o.objective) && (ev.constraint_count() == 0 || o.max_constraint <= tolerance);
+  };
   bool have = false;
   for (int s = 0; s < in.search.multistart; ++s) {
     Eigen::VectorXd start = lower;
@@ -200,13 +269,12 @@ PlacementResult optimise_placement(const SearchInputs& in, const Placement& plac
       for (Eigen::Index j = 0; j < n; ++j) start(j) = lower(j) + unit(rng) * (upper(j) - lower(j));
     OptimiserSpec optimiser = in.search.optimiser;
     optimiser.seed = in.search.seed * 1000003ULL + index * 1009ULL + static_cast<std::uint64_t>(s);
+    optimiser.constraint_tolerance = tolerance;
     const OptimiserResult o = minimise(ev.problem(start), optimiser);
     r.evaluations += o.evaluations;
     ++r.starts;
-    const bool feasible = ev.constraint_count() == 0 || o.max_constraint <= 1e-6;
-    const bool ok = usable(o.status) && feasible;
-    const bool best_ok = have && usable(r.optimiser.status) && (ev.constraint_count() == 0 || r.optimiser.max_constraint <= 1e-6);
-    if (!have || (ok && (!best_ok || o.objective < r.optimiser.objective))) {
+    const bool best_ok = have && acceptable(r.optimiser);
+    if (!have || (acceptable(o) && (!best_ok || o.objective < r.optimiser.objective))) {
       r.optimiser = o;
       have = true;
     }
@@ -229,27 +297,19 @@ PlacementResult optimise_placement(const SearchInputs& in, const Placement& plac
   r.reduction_percent = 100.0 * (1.0 - r.objective / baseline);
   r.output_tremor = mean_output_tremor(in.models, ev.evaluators(), x);
   r.constraint_margin = std::numeric_limits<double>::infinity();
+  r.feasible = true;
   if (ev.constraint_count() > 0) {
     Eigen::VectorXd c;
     ev.constraints(x, c, nullptr);
     Eigen::Index worst = 0;
     r.constraint_margin = -c.maxCoeff(&worst);
     r.tightest_constraint = ev.constraint_names()[static_cast<std::size_t>(worst)];
+    r.feasible = within_tolerance(c, tolerance);
   }
   const DesignMap& map = ev.evaluators().front().map();
   r.added_mass_kg = map.added_mass_kg(x);
   r.weakness_n = map.weakness_n(x);
-  // Harmful: no amount helps. Probe 10%, 50% and 100% of the range.
-  double worst_increase = 0;
-  bool all_worse = true;
-  for (double fraction : {0.1, 0.5, 1.0}) {
-    const Eigen::VectorXd probe = lower + fraction * (upper - lower);
-    const double v = ev.objective(probe);
-    worst_increase = std::max(worst_increase, 100.0 * (v / baseline - 1.0));
-    all_worse = all_worse && v > baseline * (1 + 1e-9);
-  }
-  r.worst_increase_percent = worst_increase;
-  r.harmful = all_worse && r.reduction_percent <= 1e-6;
+  assess_harm(ev, lower, upper, baseline, tolerance, r);
   return r;
 }
 
@@ -296,14 +356,15 @@ SearchResult search_placements(const SearchInputs& in, const std::function<void(
     r.output_reduction_percent = 100.0 * (1.0 - r.output_tremor.array() / out.baseline_output_tremor.array());
     out.evaluations += r.evaluations;
   }
-  // Best first. Objectives equal to 10 significant digits (a third muscle at dose 0, say) rank the
+  // Best first: feasible placements by objective, then the rest. Objectives equal to 10 significant digits (a third muscle at dose 0, say) rank the
   // placement with fewer non-zero amounts first; then the enumeration order (stable).
+  // Placements that are not ranked (infeasible, or the optimiser failed) come after all that are.
   auto key = [](const PlacementResult& p) {
-    const double rounded = p.objective == 0 ? 0.0 : std::stod(format_significant(p.objective, 10));
+    const double rounded = !std::isfinite(p.objective) ? std::numeric_limits<double>::infinity() : p.objective == 0 ? 0.0 : std::stod(format_significant(p.objective, 10));
     long active = 0;
     for (const auto& iv : p.design.interventions)
       for (const auto& v : iv.variables) active += v.value != v.lower;
-    return std::make_pair(rounded, active);
+    return std::make_tuple(!p.ranked(), rounded, active);
   };
   std::stable_sort(results.begin(), results.end(), [&](const PlacementResult& a, const PlacementResult& b) { return key(a) < key(b); });
   out.placements = std::move(results);

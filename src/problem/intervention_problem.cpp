@@ -22,6 +22,7 @@ SearchInputs search_inputs(const InterventionProblem& p) {
   in.objective = p.objective;
   in.constraints = p.constraints;
   in.search = *p.search;
+  in.search.optimiser.constraint_tolerance = p.constraints.tolerance;  // one tolerance: the problem's
   return in;
 }
 

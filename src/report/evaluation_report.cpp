@@ -34,6 +34,7 @@ ordered_json constraints_spec_json(const ConstraintSpec& spec) {
   }
   cs["max_added_mass_kg"] = spec.max_added_mass_kg ? ordered_json(*spec.max_added_mass_kg) : ordered_json(nullptr);
   cs["max_weakness_N"] = spec.max_weakness_n ? ordered_json(*spec.max_weakness_n) : ordered_json(nullptr);
+  cs["tolerance"] = spec.tolerance;
   return cs;
 }
 
@@ -45,8 +46,8 @@ ordered_json baseline_json(const EvaluationResult& r, bool hand) {
   b["tremor_rad"] = to_json(r.baseline_tremor);
   b["tremor_band_mean_rad"] = to_json(row_means(r.baseline_tremor));
   if (hand) {
-    b["hand_tremor_mm"] = to_json(r.baseline_hand_tremor_mm);
-    b["hand_tremor_band_mean_mm"] = to_json(row_means(r.baseline_hand_tremor_mm));
+    b["hand_tremor_mm"] = to_json(Eigen::VectorXd(r.baseline_hand_tremor_mm.row(0).transpose()));
+    b["hand_tremor_band_mean_mm"] = number_json(row_means(r.baseline_hand_tremor_mm)(0));
   }
   b["constraints"] = checks_json(r.baseline_constraints);
   return b;
@@ -100,8 +101,8 @@ ordered_json design_json(const EvaluationResult& r, const DesignAssessment& d, b
   for (Eigen::Index i = 0; i < red.size(); ++i) red(i) = reduction_percent(base_mean(i), after_mean(i));
   dj["tremor_band_mean_reduction_percent"] = to_json(red);
   if (hand) {
-    dj["hand_tremor_after_mm"] = to_json(d.hand_tremor_mm);
-    dj["hand_tremor_band_mean_after_mm"] = to_json(row_means(d.hand_tremor_mm));
+    dj["hand_tremor_after_mm"] = to_json(Eigen::VectorXd(d.hand_tremor_mm.row(0).transpose()));
+    dj["hand_tremor_band_mean_after_mm"] = number_json(row_means(d.hand_tremor_mm)(0));
   }
   dj["constraints"] = checks_json(d.constraints);
   dj["feasible"] = d.feasible;
@@ -124,7 +125,6 @@ std::string evaluation_json(const EvaluationResult& r) {
   j["dofs"] = r.dofs;
   j["report_frequencies_hz"] = r.report_frequencies_hz;
   const bool hand = has_hand(r);
-  if (hand) j["hand_axes"] = std::vector<std::string>{"hand_x", "hand_y", "hand_z"};
   j["baseline"] = baseline_json(r, hand);
   ordered_json designs = ordered_json::array();
   for (const auto& d : r.designs) designs.push_back(design_json(r, d, hand));
@@ -210,11 +210,11 @@ std::string objective_per_frequency_csv(const EvaluationResult& r) {
 std::string constraints_csv(const EvaluationResult& r) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& c : r.baseline_constraints)
-    rows.push_back({"baseline", csv_label(c.name), format_number(c.value), c.satisfied ? "true" : "false"});
+    rows.push_back({"baseline", csv_label(c.name), format_number(c.value), c.met() ? "true" : "false", to_string(c.state)});
   for (const auto& d : r.designs)
     for (const auto& c : d.constraints)
-      rows.push_back({csv_label(d.label), csv_label(c.name), format_number(c.value), c.satisfied ? "true" : "false"});
-  return csv_table({"design", "constraint", "value", "satisfied"}, rows);
+      rows.push_back({csv_label(d.label), csv_label(c.name), format_number(c.value), c.met() ? "true" : "false", to_string(c.state)});
+  return csv_table({"design", "constraint", "value", "satisfied", "state"}, rows);
 }
 
 /// Every CSV file of the evaluation, in the order of the files list.
@@ -227,7 +227,8 @@ void add_data_files(const EvaluationResult& r, Section& s) {
   s.add_data("objective_per_frequency.csv", objective_per_frequency_csv(r),
              "the objective at each of its frequencies J(w) (" + unit_of(r.objective) + "), baseline then each design");
   s.add_data("constraints.csv", constraints_csv(r),
-             "every constraint value c (satisfied when c <= 0) of the baseline and of each design");
+             "every constraint value c of the baseline and of each design: met (satisfied or active) when c <= " +
+                 sig(r.constraint_spec.tolerance, 3) + ", the problem's tolerance");
 }
 
 // ---- figures -----------------------------------------------------------------------------------
@@ -367,7 +368,9 @@ Section introduction(const EvaluationResult& r) {
          unit_of(r.objective) + "**.");
   s.text(constraints_paragraph(r.constraint_spec));
   s.text("Tremor is reported over " + band_text(r.report_frequencies_hz) + "; the band mean is the mean over those frequencies. " +
-         "A constraint value c is satisfied when c ≤ 0.");
+         "A constraint value c is met when c ≤ " + sig(r.constraint_spec.tolerance, 3) +
+             " (the problem's tolerance, in the constraint's own units): satisfied below −" + sig(r.constraint_spec.tolerance, 3) +
+             ", active (at its limit) within the tolerance of 0, violated above it.");
   return s;
 }
 
@@ -375,12 +378,16 @@ Section introduction(const EvaluationResult& r) {
 std::string summary_table(const EvaluationResult& r) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& d : r.designs) {
-    std::size_t violated = 0;
-    for (const auto& c : d.constraints) violated += c.satisfied ? 0 : 1;
+    std::size_t violated = 0, active = 0;
+    for (const auto& c : d.constraints) {
+      violated += c.state == ConstraintState::violated;
+      active += c.state == ConstraintState::active;
+    }
+    const std::string met = active ? "met, " + std::to_string(active) + " active" : "all satisfied";
     std::vector<std::string> row{d.label, sig(r.baseline_objective, 4), sig(d.objective, 4),
                                  fixed(reduction_percent(r.baseline_objective, d.objective), 1) + "%", sig(d.added_mass_kg),
                                  sig(d.weakness_n),
-                                 d.constraints.empty() ? "–" : (d.feasible ? "all satisfied" : std::to_string(violated) + " violated")};
+                                 d.constraints.empty() ? "–" : (d.feasible ? met : std::to_string(violated) + " violated")};
     if (r.robust) row.push_back(fixed(reduction_percent(d.robust_before, d.robust_after), 1) + "%");
     rows.push_back(std::move(row));
   }
@@ -464,9 +471,7 @@ std::string tremor_table(const EvaluationResult& r, const DesignAssessment& d, c
   for (std::size_t i = 0; i < r.dofs.size(); ++i)
     rows.push_back(tremor_row(r.dofs[i], r.baseline_tremor, d.tremor, static_cast<Eigen::Index>(i), 1000, shown));
   if (has_hand(r)) {
-    const char* axes[] = {"hand_x", "hand_y", "hand_z"};
-    for (Eigen::Index a = 0; a < 3; ++a)
-      rows.push_back(tremor_row(std::string(axes[a]) + " (mm)", r.baseline_hand_tremor_mm, d.hand_tremor_mm, a, 1, shown));
+    rows.push_back(tremor_row("hand (mm)", r.baseline_hand_tremor_mm, d.hand_tremor_mm, 0, 1, shown));
   }
   return table_block(header, rows);
 }
@@ -513,13 +518,14 @@ std::vector<std::size_t> worst_voluntary(const std::vector<ConstraintCheck>& con
 std::string constraints_table(const EvaluationResult& r, const DesignAssessment& d) {
   auto row = [&](std::size_t c, const std::string& suffix) {
     const ConstraintCheck& k = d.constraints[c];
-    return std::vector<std::string>{k.name + suffix, sig(k.value, 4), k.satisfied ? "yes" : "**no**", constraint_note(r, c, k)};
+    const std::string state = k.state == ConstraintState::violated ? "**violated**" : to_string(k.state);
+    return std::vector<std::string>{k.name + suffix, sig(k.value, 4), state, constraint_note(r, c, k)};
   };
   std::vector<std::vector<std::string>> rows;
   for (std::size_t c : worst_voluntary(d.constraints)) rows.push_back(row(c, " (worst frequency)"));
   for (std::size_t c = 0; c < d.constraints.size(); ++c)
     if (d.constraints[c].name.rfind("voluntary ", 0) != 0) rows.push_back(row(c, ""));
-  return table_block({"constraint", "value c", "satisfied", "meaning"}, rows);
+  return table_block({"constraint", "value c", "state", "meaning"}, rows);
 }
 
 /// A design's objective in each posture of the problem and combined.
@@ -545,7 +551,7 @@ Section design_section(const EvaluationResult& r, std::size_t k, const std::vect
          "), band mean and at some report frequencies (every frequency is in tremor.csv and evaluation.json):");
   s.text(tremor_table(r, d, shown));
   if (!d.constraints.empty()) {
-    s.text(std::string("Constraints (") + (d.feasible ? "all satisfied" : "**some violated**") + "; every frequency in constraints.csv):");
+    s.text(std::string("Constraints (") + (d.feasible ? "all met" : "**some violated**") + "; every frequency in constraints.csv):");
     s.text(constraints_table(r, d));
   }
   if (r.robust) {

@@ -59,7 +59,8 @@ std::string objective_text(const TremorObjectiveSpec& s, const std::vector<std::
       if (s.output_weights(i) != 0) ws.push_back(sig(s.output_weights(i)));
     w = " (weights " + join(ws) + ")";
   }
-  std::string t = std::string(s.hand_output ? "hand displacement (mm), sum of " : "tremor (rad), sum over ") + join_and(outs) + w;
+  std::string t = (s.hand_output ? std::string("hand displacement (mm; each muscle's displacement vector measured by its length, whatever the frame)")
+                                 : "tremor (rad), sum over " + join_and(outs) + w);
   switch (s.phases) {
     case PhaseAssumption::sum: t += "; muscle components added in magnitude (phases aligned, the paper's worst case)"; break;
     case PhaseAssumption::rms: t += "; muscle components added in power (independent random phases)"; break;
@@ -184,7 +185,8 @@ Json checks_json(const std::vector<ConstraintCheck>& checks) {
     Json j;
     j["name"] = c.name;
     j["value"] = number_json(c.value);
-    j["satisfied"] = c.satisfied;
+    j["state"] = to_string(c.state);
+    j["satisfied"] = c.met();
     a.push_back(std::move(j));
   }
   return a;

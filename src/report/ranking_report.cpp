@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace tremor {
@@ -35,11 +36,23 @@ std::string cost_text(const PlacementResult& p) {
   return out.empty() ? "–" : out;
 }
 
-std::string margin_text(const PlacementResult& p) {
+/// The tightest constraint's margin -c: "active" within the problem's tolerance (shown as 0),
+/// "violated" beyond it.
+std::string margin_text(const PlacementResult& p, double tolerance) {
   if (std::isinf(p.constraint_margin)) return "–";
-  // Margins within the solvers' feasibility tolerance are an active constraint, shown as 0.
-  if (std::abs(p.constraint_margin) < 1e-7) return "0, active (" + p.tightest_constraint + ")";
+  switch (constraint_state(-p.constraint_margin, tolerance)) {
+    case ConstraintState::active: return "0, active (" + p.tightest_constraint + ")";
+    case ConstraintState::violated: return "violated by " + sig(-p.constraint_margin, 3) + " (" + p.tightest_constraint + ")";
+    case ConstraintState::satisfied: break;
+  }
   return sig(p.constraint_margin, 3) + " (" + p.tightest_constraint + ")";
+}
+
+/// A placement's rank in the table and JSON: its position among the ranked placements, none for
+/// the rest (listed after them).
+std::optional<int> rank_of(const SearchResult& r, std::size_t k) {
+  if (!r.placements[k].ranked()) return std::nullopt;
+  return static_cast<int>(k) + 1;  // ranked placements come first
 }
 
 // ---- ranking.json ------------------------------------------------------------------------------
@@ -56,6 +69,7 @@ void add_problem_json(const InterventionProblem& problem, ojson& j) {
     cons["voluntary"] = {{"frequencies_hz", problem.constraints.voluntary->frequencies_hz}, {"max_loss", problem.constraints.voluntary->max_loss}};
   if (problem.constraints.max_added_mass_kg) cons["max_added_mass_kg"] = *problem.constraints.max_added_mass_kg;
   if (problem.constraints.max_weakness_n) cons["max_weakness_N"] = *problem.constraints.max_weakness_n;
+  cons["tolerance"] = problem.constraints.tolerance;
   j["constraints"] = cons;
   const OptimiserSpec& o = problem.search->optimiser;
   j["optimiser"] = {{"library", o.library}, {"algorithm", o.library == "ipopt" ? "ipopt" : o.algorithm},
@@ -63,8 +77,8 @@ void add_problem_json(const InterventionProblem& problem, ojson& j) {
                     {"multistart", problem.search->multistart}, {"seed", problem.search->seed}, {"max_devices", problem.search->max_devices}};
 }
 
-/// One entry of ranking.json "placements" (rank from 1).
-ojson placement_json(const PlacementResult& p, int rank) {
+/// One entry of ranking.json "placements" (rank from 1; null for a placement that is not ranked).
+ojson placement_json(const PlacementResult& p, std::optional<int> rank) {
   ojson ivs = ojson::array();
   for (const auto& iv : p.design.interventions) {
     ojson vars = ojson::array();
@@ -72,7 +86,7 @@ ojson placement_json(const PlacementResult& p, int rank) {
       vars.push_back({{"name", v.name}, {"unit", v.unit}, {"value", v.value}, {"lower", v.lower}, {"upper", v.upper}});
     ivs.push_back({{"kind", to_string(iv.kind)}, {"where", iv.where}, {"variables", vars}});
   }
-  return {{"rank", rank},
+  return {{"rank", rank ? ojson(*rank) : ojson(nullptr)},
           {"label", p.label},
           {"interventions", ivs},
           {"objective", number_json(p.objective)},
@@ -82,6 +96,7 @@ ojson placement_json(const PlacementResult& p, int rank) {
           {"message", p.optimiser.message},
           {"evaluations", p.evaluations},
           {"starts", p.starts},
+          {"feasible", p.feasible},
           {"constraint_margin", number_json(p.constraint_margin)},
           {"tightest_constraint", p.tightest_constraint},
           {"added_mass_kg", p.added_mass_kg},
@@ -92,7 +107,8 @@ ojson placement_json(const PlacementResult& p, int rank) {
 
 }  // namespace
 
-std::string ranking_json(const InterventionProblem& problem, const SearchResult& r) {
+std::string ranking_json(const InterventionProblem& problem, const RankingStudy& study) {
+  const SearchResult& r = study.search;
   ojson j;
   j["format"] = "tremor-ranking/1";
   j["name"] = problem.name;
@@ -106,10 +122,12 @@ std::string ranking_json(const InterventionProblem& problem, const SearchResult&
   j["output_names"] = r.output_names;
   j["baseline_output_tremor"] = to_json(r.baseline_output_tremor);
   j["placement_count"] = r.placements.size();
+  j["ranked_count"] = std::count_if(r.placements.begin(), r.placements.end(), [](const PlacementResult& p) { return p.ranked(); });
+  const PlacementResult* best = study.best_placement();
+  j["best"] = best ? ojson(best->label) : ojson(nullptr);
   j["evaluations"] = r.evaluations;
   ojson placements = ojson::array();
-  int rank = 0;
-  for (const auto& p : r.placements) placements.push_back(placement_json(p, ++rank));
+  for (std::size_t k = 0; k < r.placements.size(); ++k) placements.push_back(placement_json(r.placements[k], rank_of(r, k)));
   j["placements"] = placements;
   return j.dump(1) + "\n";
 }
@@ -117,15 +135,16 @@ std::string ranking_json(const InterventionProblem& problem, const SearchResult&
 std::string ranking_csv(const SearchResult& r) {
   std::vector<std::string> header{"rank", "label", "amounts", "objective", "reduction_percent"};
   for (const auto& o : r.output_names) header.push_back("reduction_" + o + "_percent");
-  for (const char* h : {"status", "constraint_margin", "tightest_constraint", "added_mass_kg", "weakness_N", "harmful", "worst_increase_percent"})
+  for (const char* h : {"status", "feasible", "constraint_margin", "tightest_constraint", "added_mass_kg", "weakness_N", "harmful", "worst_increase_percent"})
     header.push_back(h);
   std::vector<std::vector<std::string>> rows;
-  int rank = 0;
-  for (const auto& p : r.placements) {
-    std::vector<std::string> row{std::to_string(++rank), p.label, amounts_text(p.design), format_number(p.objective),
+  for (std::size_t k = 0; k < r.placements.size(); ++k) {
+    const PlacementResult& p = r.placements[k];
+    const std::optional<int> rank = rank_of(r, k);
+    std::vector<std::string> row{rank ? std::to_string(*rank) : "", p.label, amounts_text(p.design), format_number(p.objective),
                                  format_number(p.reduction_percent)};
     for (Eigen::Index i = 0; i < p.output_reduction_percent.size(); ++i) row.push_back(format_number(p.output_reduction_percent(i)));
-    row.insert(row.end(), {to_string(p.optimiser.status), format_number(p.constraint_margin), p.tightest_constraint,
+    row.insert(row.end(), {to_string(p.optimiser.status), p.feasible ? "true" : "false", format_number(p.constraint_margin), p.tightest_constraint,
                            format_number(p.added_mass_kg), format_number(p.weakness_n), p.harmful ? "true" : "false",
                            format_number(p.worst_increase_percent)});
     rows.push_back(std::move(row));
@@ -159,7 +178,7 @@ std::string tremor_band_csv(const InterventionProblem& problem, const RankingStu
 /// reduction.csv: the reduction of the objective (%) of the placements listed in ranking.md.
 std::string reduction_csv(const SearchResult& r, std::size_t table_rows) {
   std::vector<std::vector<std::string>> rows;
-  for (std::size_t k = 0; k < r.placements.size() && k < table_rows; ++k)
+  for (std::size_t k = 0; k < r.placements.size() && k < table_rows && r.placements[k].ranked(); ++k)
     rows.push_back({csv_label(r.placements[k].label), format_number(r.placements[k].reduction_percent)});
   return csv_table({"placement", "reduction_percent"}, rows);
 }
@@ -176,10 +195,12 @@ ReportFigure reduction_figure(const SearchResult& r, std::size_t table_rows) {
   y.label = "reduction of the objective (%)";
   // Bars start at zero (or below, for placements that make tremor worse).
   double lowest = 0;
-  for (std::size_t k = 0; k < r.placements.size() && k < table_rows; ++k) lowest = std::min(lowest, r.placements[k].reduction_percent);
+  std::size_t bars = 0;
+  for (; bars < r.placements.size() && bars < table_rows && r.placements[bars].ranked(); ++bars)
+    lowest = std::min(lowest, r.placements[bars].reduction_percent);
   y.range = "[" + format_number(1.1 * lowest, 6) + ":*]";
   Panel panel =
-      bar_chart_panel(chart, "Tremor reduction per placement (best " + std::to_string(std::min(table_rows, r.placements.size())) + ")", y);
+      bar_chart_panel(chart, "Tremor reduction per placement (best " + std::to_string(bars) + ")", y);
   panel.settings += "set xtics rotate by -60 left font \",8\"\nset bmargin 12\n";
   Figure fig{"fig_reduction", 1100, 600, panel_script(panel), {"reduction.csv"}, "reduction of the objective per placement"};
   return {fig, "Reduction per placement",
@@ -263,7 +284,8 @@ std::string constraints_paragraph(const ConstraintSpec& c) {
   if (c.max_added_mass_kg) md << " added mass at most " << sig(*c.max_added_mass_kg, 3) << " kg;";
   if (c.max_weakness_n) md << " weakness at most " << sig(*c.max_weakness_n, 3) << " N;";
   if (!c.voluntary && !c.max_added_mass_kg && !c.max_weakness_n) md << " none;";
-  md << " bounds on every amount.";
+  md << " bounds on every amount. Feasibility tolerance " << sig(c.tolerance, 3)
+     << " in each constraint's own units: a constraint within it of its limit is active, beyond it violated.";
   return md.str();
 }
 
@@ -301,7 +323,7 @@ std::string best_paragraph(const InterventionProblem& problem, const RankingStud
   for (Eigen::Index i = 0; i < best->output_reduction_percent.size(); ++i)
     if (problem.objective.output_weights(i) != 0)
       md << " " << study.search.output_names[static_cast<std::size_t>(i)] << " " << sig(best->output_reduction_percent(i), 3) << "%";
-  md << "); cost " << cost_text(*best) << "; tightest constraint margin " << margin_text(*best) << ".";
+  md << "); cost " << cost_text(*best) << "; tightest constraint margin " << margin_text(*best, problem.constraints.tolerance) << ".";
   return md.str();
 }
 
@@ -314,12 +336,20 @@ Section answer_section(const InterventionProblem& problem, const RankingStudy& s
          " (tremor per a.u. of input; a.u. 1 is each muscle's full peak force, so read the relative changes).");
   s.text(best_paragraph(problem, study));
   const std::size_t harmful = harmful_count(r);
+  const auto unranked = static_cast<std::size_t>(
+      std::count_if(r.placements.begin(), r.placements.end(), [](const PlacementResult& p) { return !p.ranked(); }));
   if (harmful > 0)
     s.text(std::to_string(harmful) + " of " + std::to_string(r.placements.size()) +
-           " placements are harmful: every amount tried makes the objective worse, so the optimum there is to add nothing "
-           "(principles 5 and 6: added at the wrong place, the device makes tremor worse). They are listed below.");
-  else
-    s.text("No placement is harmful: each has some amount that does not make the objective worse.");
+           " placements are harmful: no amount within the constraints lowers the objective (the optimum within them is to add "
+           "nothing, and every probe, pulled back within the constraints, makes tremor worse; principles 5 and 6: added at the "
+           "wrong place, the device makes tremor worse). They are listed below.");
+  else if (unranked < r.placements.size())
+    s.text("No placement is harmful: each ranked one has some amount within the constraints that the probes or the optimiser found "
+           "not to make the objective worse.");
+  if (unranked > 0)
+    s.text(std::to_string(unranked) + " of " + std::to_string(r.placements.size()) +
+           " placements are not ranked: the optimiser ended outside the constraints (beyond the tolerance) or failed. They are "
+           "listed after the ranked ones, without a rank, with their status.");
   return s;
 }
 
@@ -333,11 +363,13 @@ std::string ranking_table(const InterventionProblem& problem, const SearchResult
   std::vector<std::vector<std::string>> rows;
   for (std::size_t k = 0; k < r.placements.size() && k < table_rows; ++k) {
     const auto& p = r.placements[k];
-    std::vector<std::string> row{std::to_string(k + 1), p.label + (p.harmful ? " (harmful)" : ""), amounts_text(p.design),
+    const std::optional<int> rank = rank_of(r, k);
+    const std::string flag = p.harmful ? " (harmful)" : !p.feasible ? " (infeasible)" : !rank ? " (not ranked)" : "";
+    std::vector<std::string> row{rank ? std::to_string(*rank) : "–", p.label + flag, amounts_text(p.design),
                                  sig(p.reduction_percent, 3) + "%"};
     for (Eigen::Index i = 0; i < p.output_reduction_percent.size(); ++i)
       if (weights(i) != 0) row.push_back(sig(p.output_reduction_percent(i), 3) + "%");
-    row.insert(row.end(), {margin_text(p), cost_text(p), to_string(p.optimiser.status)});
+    row.insert(row.end(), {margin_text(p, problem.constraints.tolerance), cost_text(p), to_string(p.optimiser.status)});
     rows.push_back(std::move(row));
   }
   return table_block(header, rows);
@@ -350,7 +382,7 @@ Section ranking_section(const InterventionProblem& problem, const SearchResult& 
   s.text(ranking_table(problem, r, table_rows));
   if (r.placements.size() > table_rows)
     s.text("The other " + std::to_string(r.placements.size() - table_rows) + " placements are in `ranking.csv` and `ranking.json`.");
-  s.add_data("ranking.csv", ranking_csv(r), "every placement, best first");
+  s.add_data("ranking.csv", ranking_csv(r), "every placement: the ranked ones best first, then the rest (no rank)");
   return s;
 }
 
@@ -358,11 +390,12 @@ Section ranking_section(const InterventionProblem& problem, const SearchResult& 
 Section harmful_section(const SearchResult& r) {
   Section s;
   s.title = "Harmful placements";
-  s.text("Every probed amount (10%, 50% and 100% of the range) increases the objective:");
+  s.text("No amount within the constraints lowers the objective: the optimum within them adds nothing, and every probe (10%, 50% "
+         "and 100% of the range, each halved toward no intervention until the constraints hold) increases it:");
   std::vector<std::vector<std::string>> rows;
   for (const auto& p : r.placements)
     if (p.harmful) rows.push_back({p.label, "+" + sig(p.worst_increase_percent, 3) + "%"});
-  s.text(table_block({"placement", "largest increase among the probes"}, rows));
+  s.text(table_block({"placement", "largest increase among the feasible probes"}, rows));
   return s;
 }
 
@@ -393,7 +426,7 @@ std::string ranking_markdown(const InterventionProblem& problem, const std::vect
     const bool has_figures = std::any_of(s.blocks.begin(), s.blocks.end(), [](const Block& b) { return b.figure.has_value(); });
     md << (has_figures ? figures_markdown(s, plots) : blocks_markdown(s, numbers, figure_number, plots));
   }
-  md << "## Files\n\n`ranking.json` (every placement, best first), `ranking.csv`, `tremor_band.csv`, `reduction.csv`, and the figures' gnuplot "
+  md << "## Files\n\n`ranking.json` (every placement: the ranked ones best first, then the rest), `ranking.csv`, `tremor_band.csv`, `reduction.csv`, and the figures' gnuplot "
         "scripts (`*.gp`).\n";
   return md.str();
 }
@@ -404,7 +437,7 @@ void write_ranking_report(const InterventionProblem& problem, const RankingStudy
                           const RankingReportOptions& options) {
   // Fail before writing anything when figures are wanted and gnuplot cannot run.
   if (options.plots) gnuplot_version(options.gnuplot);
-  folder.write("ranking.json", ranking_json(problem, study.search));
+  folder.write("ranking.json", ranking_json(problem, study));
 
   std::vector<Section> sections(1);  // the untitled introduction: the problem's description
   if (!problem.description.empty()) sections[0].text(problem.description);

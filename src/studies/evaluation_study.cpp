@@ -9,10 +9,11 @@ namespace tremor {
 
 namespace {
 
-std::vector<ConstraintCheck> checks_of(const ConstraintValues& c) {
+/// Each constraint against the problem's one tolerance (the optimiser's too).
+std::vector<ConstraintCheck> checks_of(const ConstraintValues& c, double tolerance) {
   std::vector<ConstraintCheck> out;
   for (Eigen::Index i = 0; i < c.values.size(); ++i)
-    out.push_back({c.names[static_cast<std::size_t>(i)], c.values(i), c.values(i) <= 0.0});
+    out.push_back({c.names[static_cast<std::size_t>(i)], c.values(i), constraint_state(c.values(i), tolerance)});
   return out;
 }
 
@@ -62,7 +63,7 @@ std::vector<double> assess_baseline(const InterventionProblem& p, const Evaluato
   r.baseline_objective_per_frequency = e.design.objective_per_frequency(x0);
   r.baseline_tremor = tremor_per_output(p.model, e.per_dof, r.report_frequencies_hz);
   if (e.hand) r.baseline_hand_tremor_mm = tremor_per_output(p.model, e.per_hand, r.report_frequencies_hz);
-  r.baseline_constraints = checks_of(e.design.constraints(x0));
+  r.baseline_constraints = checks_of(e.design.constraints(x0), p.constraints.tolerance);
   std::vector<double> posture_before;
   for (const auto& pe : e.postures) posture_before.push_back(pe.objective(x0));
   return posture_before;
@@ -115,8 +116,8 @@ DesignAssessment assess_design(const InterventionProblem& p, const Evaluators& e
   d.objective_per_frequency = e.design.objective_per_frequency(d.x);
   d.tremor = tremor_per_output(modified, e.per_dof, p.report_frequencies_hz);
   if (e.hand) d.hand_tremor_mm = tremor_per_output(modified, e.per_hand, p.report_frequencies_hz);
-  d.constraints = checks_of(e.design.constraints(d.x));
-  d.feasible = std::all_of(d.constraints.begin(), d.constraints.end(), [](const ConstraintCheck& c) { return c.satisfied; });
+  d.constraints = checks_of(e.design.constraints(d.x), p.constraints.tolerance);
+  d.feasible = std::all_of(d.constraints.begin(), d.constraints.end(), [](const ConstraintCheck& c) { return c.met(); });
   d.added_mass_kg = e.map.added_mass_kg(d.x);
   d.weakness_n = e.map.weakness_n(d.x);
   std::vector<double> after;

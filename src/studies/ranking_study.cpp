@@ -10,7 +10,7 @@ RankingStudy study_of_search(SearchResult search, const InterventionProblem& pro
   st.search = std::move(search);
   for (std::size_t k = 0; k < st.search.placements.size(); ++k) {
     const PlacementResult& p = st.search.placements[k];
-    if (!p.harmful && usable(p.optimiser.status)) {
+    if (p.ranked() && !p.harmful) {
       st.best = k;
       break;
     }

@@ -38,6 +38,16 @@ inline Eigen::VectorXd distal_dof_weights(const std::vector<std::string>& dof_na
   return w;
 }
 
+/// Feasibility tolerance of a problem's constraints (in their own units: rad/(N m), kg, N) unless
+/// the problem gives one: tight enough that the tolerance never decides a design, loose enough
+/// for the optimisers' round-off at an active constraint.
+constexpr double constraint_tolerance = 1e-9;
+
+/// Most placements one search may optimise (each costs several optimiser runs and its result is
+/// kept): a search beyond it is refused before it starts, with its count. Toxin in up to 3 of the
+/// 15 muscles is 575 placements, up to 5 is 4943; all 15 at once would be 32767.
+constexpr double max_placements = 5000;
+
 /// The band of pathological tremor that the paper studies (Hz).
 constexpr double tremor_band_low_hz = 4.0;
 constexpr double tremor_band_high_hz = 12.0;

@@ -5,7 +5,9 @@
 //   rms    T_r = sqrt(sum_k |Y_rk|^2 a_k^2)       (independent random phases)
 //   given  T_r = |sum_k Y_rk a_k exp(j phi_k)|     (input phases supplied)
 // with P the output map (the identity over the DOF, or 1000 Jv for hand displacement in mm) and
-// a_k the input amplitudes. The objective at w is J(w) = sum_r w_r T_r(w), aggregated over
+// a_k the input amplitudes. The hand is one output whose Y_k is a complex 3-vector (x, y, z), and
+// |Y_k| is its Euclidean norm sqrt(sum_axes |Y_ak|^2) (under rms and given likewise the norm of
+// the vector): rotating the frame of the hand Jacobian changes nothing. The objective at w is J(w) = sum_r w_r T_r(w), aggregated over
 // frequency. Gradients follow dG = -Z^-1 dZ G for impedance changes (one adjoint solve per
 // frequency, Z being complex symmetric) and dG = G_unit dC for gain changes.
 #pragma once
@@ -44,8 +46,8 @@ struct TremorObjectiveSpec {
   PhaseAssumption phases = PhaseAssumption::sum;
   Eigen::VectorXd input_amplitude;  ///< m amplitudes a_k (a.u.); empty = uniform 1
   Eigen::VectorXd input_phase_rad;  ///< m phases, for PhaseAssumption::given
-  bool hand_output = false;         ///< outputs: hand displacement x, y, z (mm) instead of the DOF
-  Eigen::VectorXd output_weights;   ///< one weight per output (DOF or hand axis); empty = distal DOF / all hand axes
+  bool hand_output = false;         ///< one output, the hand's displacement (mm, frame-independent), instead of the DOF
+  Eigen::VectorXd output_weights;   ///< one weight per output (DOF, or the hand); empty = distal DOF / 1 for the hand
   std::vector<std::string> output_names;  ///< filled by resolve()
   FrequencyAggregation aggregation = FrequencyAggregation::mean;
   /// Default: the tremor band every defaults::objective_band_step_hz (4, 5, ..., 12 Hz).
@@ -67,7 +69,18 @@ struct ConstraintSpec {
   std::optional<VoluntaryConstraint> voluntary;
   std::optional<double> max_added_mass_kg;
   std::optional<double> max_weakness_n;
+  /// The one feasibility tolerance, in each constraint's own units: c(x) <= tolerance is met, and
+  /// |c(x)| <= tolerance is active (at its limit). The optimisers are given the same value.
+  double tolerance = defaults::constraint_tolerance;
 };
+
+/// Where a constraint value c stands against the tolerance t: satisfied (c < -t), active
+/// (|c| <= t: at the limit, which an optimum often is) or violated (c > t).
+enum class ConstraintState { satisfied, active, violated };
+ConstraintState constraint_state(double value, double tolerance);
+std::string to_string(ConstraintState state);
+/// No value above the tolerance (true for no constraints).
+bool within_tolerance(const Eigen::VectorXd& values, double tolerance);
 
 /// Constraint values c(x) <= 0 with names, and (on request) their Jacobian (rows = constraints).
 struct ConstraintValues {
@@ -82,7 +95,7 @@ TremorObjectiveSpec resolve(const TremorObjectiveSpec& spec, const LimbModel& mo
 /// The objective's input, phases and frequencies, measured at every DOF with weight 1 (what the
 /// reports show per DOF, whatever the objective's own outputs). Resolved.
 TremorObjectiveSpec tremor_at_every_dof(const TremorObjectiveSpec& spec, const LimbModel& model);
-/// The same measured at the hand (x, y, z in mm, weight 1); the model needs a hand Jacobian.
+/// The same measured at the hand (one output, mm, weight 1); the model needs a hand Jacobian.
 TremorObjectiveSpec tremor_at_hand(const TremorObjectiveSpec& spec, const LimbModel& model);
 
 /// Tremor per output (rows) at each frequency (columns) of a model, for reports and sweeps.

@@ -66,6 +66,10 @@ OptimiserResult minimise(const OptimisationProblem& problem, const OptimiserSpec
 
 /// The NLopt algorithm names this tool offers, for --help and errors.
 std::vector<std::string> offered_nlopt_algorithms();
+/// Whether `name` is one of offered_nlopt_algorithms().
+bool known_nlopt_algorithm(const std::string& name);
+/// offered_nlopt_algorithms() as one comma-separated line.
+std::string nlopt_algorithm_list();
 
 namespace optimise_detail {
 OptimiserResult minimise_nlopt(const OptimisationProblem& problem, const OptimiserSpec& spec);

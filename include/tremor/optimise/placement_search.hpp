@@ -1,7 +1,8 @@
 // Placement search: enumerate where the candidate devices may go (within the device limits),
 // optimise the continuous amounts of each placement, and rank every placement by objective.
-// Placements whose every amount makes tremor worse are kept and flagged harmful: they are where
-// principles 5 and 6 bite.
+// Feasible placements rank first, by objective; the rest follow with their status. Placements
+// where no feasible amount lowers tremor are kept and flagged harmful: they are where principles
+// 5 and 6 bite.
 #pragma once
 
 #include "tremor/interventions/intervention.hpp"
@@ -9,6 +10,7 @@
 #include "tremor/optimise/optimiser.hpp"
 #include "tremor/optimise/search_spec.hpp"
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -28,7 +30,10 @@ struct Placement {
 
 /// Every placement: non-empty sets of at most max_devices distinct candidates, each at one place
 /// (or up to max_places muscles for a muscle_gain candidate). Deterministic order.
+/// Refuses (std::invalid_argument) more than defaults::max_placements: count them first.
 std::vector<Placement> enumerate_placements(const SearchSpec& spec);
+/// How many placements enumerate_placements gives, counted in floating point (never overflows).
+double placement_count(const SearchSpec& spec);
 
 /// The interventions of a placement, with the candidates' bounds (values at the lower bounds).
 Design design_of(const SearchSpec& spec, const Placement& placement);
@@ -69,17 +74,24 @@ struct PlacementResult {
   std::string tightest_constraint;  ///< name of the constraint with the smallest margin
   double constraint_margin = 0;     ///< min over constraints of -c(x) (>= 0: satisfied); +inf without
   double added_mass_kg = 0, weakness_n = 0;
-  /// Every probed amount (10%, 50%, 100% of the upper bounds) makes tremor worse, and the
-  /// optimum is no better than doing nothing.
+  /// Every constraint within the problem's tolerance at the reported amounts.
+  bool feasible = true;
+  /// No feasible amount lowers the objective: the feasible optimum is no better than doing
+  /// nothing, and each probe (10%, 50%, 100% of the range, pulled back into the feasible set)
+  /// makes tremor worse. Only a ranked placement can be harmful.
   bool harmful = false;
-  double worst_increase_percent = 0;  ///< largest increase among the probes (0 if none)
+  double worst_increase_percent = 0;  ///< largest increase among the feasible probes (0 if none)
+
+  /// Ranked among the placements that answer the question: feasible, with a usable optimiser
+  /// status and a finite objective. The others are listed after them, with their status.
+  bool ranked() const { return feasible && usable(optimiser.status) && std::isfinite(objective); }
 };
 
 struct SearchResult {
   double baseline_objective = 0;
   Eigen::VectorXd baseline_output_tremor;  ///< per output, frequency-mean, without intervention
   std::vector<std::string> output_names;
-  std::vector<PlacementResult> placements;  ///< best first (ties: enumeration order)
+  std::vector<PlacementResult> placements;  ///< ranked ones best first (ties: enumeration order), then the rest
   int evaluations = 0;
   double seconds = 0;
 };

@@ -26,7 +26,7 @@ struct OptimiserSpec {
   std::string algorithm = "LD_SLSQP";   ///< NLopt algorithm name (ignored for ipopt)
   std::string local_algorithm = "LD_SLSQP";  ///< for NLopt's MLSL / AUGLAG wrappers
   double relative_tolerance = 1e-8;     ///< on the objective
-  double constraint_tolerance = 1e-9;
+  double constraint_tolerance = 1e-9;   ///< set from the problem's ConstraintSpec::tolerance by the search
   int max_evaluations = 2000;
   /// Seeds NLopt's random number generator before each run, so the stochastic algorithms
   /// (GN_CRS2_LM, GN_ISRES, ...) give the same answer every time and on every thread.

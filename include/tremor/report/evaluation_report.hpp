@@ -12,12 +12,13 @@
 //              smooth_max_power, muscles [names], input_amplitude [per muscle], and
 //              input_phase_rad [per muscle] for given phases}
 //   constraints_spec {voluntary: {frequencies_hz, max_loss} | null, max_added_mass_kg | null,
-//                     max_weakness_N | null}
-//   dofs [names], report_frequencies_hz [..], hand_axes [names] (only with a hand Jacobian)
+//                     max_weakness_N | null, tolerance (the feasibility tolerance)}
+//   dofs [names], report_frequencies_hz [..]
 //   baseline {objective, objective_per_frequency [per objective frequency],
 //             tremor_rad [dof][report frequency], tremor_band_mean_rad [dof],
-//             hand_tremor_mm [axis][report frequency] and hand_tremor_band_mean_mm [axis]
-//             (only with a hand Jacobian), constraints [{name, value, satisfied}]}
+//             hand_tremor_mm [report frequency] and hand_tremor_band_mean_mm (a number: the
+//             hand's displacement amplitude, frame-independent)
+//             (only with a hand Jacobian), constraints [{name, value, state, satisfied}]}
 //   designs [ one entry for all interventions together ("all interventions"), then (when there
 //             are several) one per intervention alone, the others at zero:
 //     {label, interventions [labels], variables [{label, unit, value, lower, upper}],
@@ -26,9 +27,10 @@
 //      tremor_before_rad / tremor_after_rad [dof][report frequency],
 //      tremor_band_mean_before_rad / tremor_band_mean_after_rad [dof],
 //      tremor_band_mean_reduction_percent [dof],
-//      hand_tremor_after_mm [axis][report frequency], hand_tremor_band_mean_after_mm [axis]
+//      hand_tremor_after_mm [report frequency], hand_tremor_band_mean_after_mm (a number)
 //      (only with a hand Jacobian),
-//      constraints [{name, value, satisfied}] (value <= 0 is satisfied), feasible (bool),
+//      constraints [{name, value, state ("satisfied" | "active" | "violated" against the
+//      problem's tolerance, constraints_spec.tolerance), satisfied (true unless violated)}], feasible (bool),
 //      added_mass_kg, weakness_N,
 //      postures [{label, objective_before, objective_after, reduction_percent}] and
 //      robust {combine ("mean" | "worst"), objective_before, objective_after, reduction_percent}
@@ -39,7 +41,7 @@
 //   evaluate: tremor.csv (design, dof, frequency_hz, tremor_before_mrad, tremor_after_mrad, ratio),
 //     tremor_band_mean.csv (dof, baseline, design_1, ...; mrad), tremor_spectrum.csv (frequency_hz,
 //     baseline_<DOF>..., design_<i>_<DOF>...; mrad), objective_per_frequency.csv
-//     (frequency_hz, baseline, design_1, ...), constraints.csv (design, constraint, value, satisfied)
+//     (frequency_hz, baseline, design_1, ...), constraints.csv (design, constraint, value, satisfied, state)
 #pragma once
 
 #include "tremor/report/files.hpp"

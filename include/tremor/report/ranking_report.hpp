@@ -1,13 +1,16 @@
 // Outputs of `tremor optimise`: ranking.json, ranking.csv, ranking.md and its figures.
 //
 // ranking.json (format "tremor-ranking/1"): name, model, postures, objective {phases,
-// aggregation, frequencies_hz, outputs, weights}, constraints, optimiser, baseline_objective,
-// baseline_output_tremor, output_names, placements (best first), each with: rank, label,
-// interventions [{kind, where, variables [{name, unit, value, lower, upper}]}], objective,
-// reduction_percent, output_reduction_percent (per objective output), status, message,
-// evaluations, starts, constraint_margin, tightest_constraint, added_mass_kg, weakness_N,
-// harmful, worst_increase_percent. Nothing time-dependent is in it: the same problem and seed
-// give the same file.
+// aggregation, frequencies_hz, outputs, weights}, constraints (with their tolerance), optimiser,
+// baseline_objective, baseline_output_tremor, output_names, placement_count, ranked_count, best
+// (the label of the best placement, as ranking.md's "Best" line and the command's summary name it,
+// or null), evaluations, placements: the ranked ones (feasible within the tolerance, usable
+// status, finite objective) best first, then the rest; each with rank (from 1; null when not
+// ranked), label, interventions [{kind, where, variables [{name, unit, value, lower, upper}]}],
+// objective, reduction_percent, output_reduction_percent (per objective output), status, message,
+// evaluations, starts, feasible, constraint_margin, tightest_constraint, added_mass_kg,
+// weakness_N, harmful, worst_increase_percent. Nothing time-dependent is in it: the same problem
+// and seed give the same file.
 #pragma once
 
 #include "tremor/problem/intervention_problem.hpp"
@@ -18,7 +21,7 @@
 
 namespace tremor {
 
-std::string ranking_json(const InterventionProblem& problem, const SearchResult& result);
+std::string ranking_json(const InterventionProblem& problem, const RankingStudy& study);
 std::string ranking_csv(const SearchResult& result);
 
 struct RankingReportOptions {

@@ -18,8 +18,9 @@ namespace tremor {
 
 struct ConstraintCheck {
   std::string name;
-  double value = 0;  ///< c(x): satisfied when <= 0
-  bool satisfied = true;
+  double value = 0;  ///< c(x): met when <= the problem's tolerance
+  ConstraintState state = ConstraintState::satisfied;  ///< satisfied, active (at its limit) or violated
+  bool met() const { return state != ConstraintState::violated; }
 };
 
 struct PostureOutcome {
@@ -37,7 +38,7 @@ struct DesignAssessment {
   double objective = 0;                     ///< J(x)
   Eigen::VectorXd objective_per_frequency;  ///< J(w) at the objective's frequencies
   Eigen::MatrixXd tremor;                   ///< dof x report frequency (rad)
-  Eigen::MatrixXd hand_tremor_mm;           ///< 3 x report frequency, or empty
+  Eigen::MatrixXd hand_tremor_mm;           ///< 1 x report frequency (the hand output), or empty
   std::vector<ConstraintCheck> constraints;
   bool feasible = true;
   double added_mass_kg = 0, weakness_n = 0;
@@ -54,7 +55,7 @@ struct EvaluationResult {
   double baseline_objective = 0;
   Eigen::VectorXd baseline_objective_per_frequency;
   Eigen::MatrixXd baseline_tremor;         ///< dof x report frequency (rad)
-  Eigen::MatrixXd baseline_hand_tremor_mm;  ///< 3 x report frequency, or empty
+  Eigen::MatrixXd baseline_hand_tremor_mm;  ///< 1 x report frequency (the hand output), or empty
   std::vector<ConstraintCheck> baseline_constraints;
   std::vector<DesignAssessment> designs;
   bool robust = false;

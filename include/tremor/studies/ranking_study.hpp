@@ -17,8 +17,9 @@ namespace tremor {
 
 struct RankingStudy {
   SearchResult search;
-  /// Index into search.placements of the best placement: the first (best-ranked) one that is not
-  /// harmful and whose optimiser ended with a usable status; none when no placement qualifies.
+  /// Index into search.placements of the best placement: the first (best-ranked) one that is
+  /// ranked (feasible, usable status, finite objective) and not harmful; none when none qualifies.
+  /// The report's table, its "Best" line, ranking.json and the command's summary all use it.
   std::optional<std::size_t> best;
   std::vector<double> report_frequencies_hz;  ///< the problem's report band (Hz)
   Eigen::MatrixXd baseline_tremor_rad;  ///< DOF x report frequency, the problem's model without intervention
