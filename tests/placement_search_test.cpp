@@ -46,7 +46,6 @@ OptimiserSpec precise(const std::string& library) {
   o.library = library;
   o.algorithm = "LD_SLSQP";
   o.relative_tolerance = 1e-14;
-  o.constraint_tolerance = 1e-12;
   o.max_evaluations = 3000;
   return o;
 }
@@ -84,6 +83,7 @@ TEST_CASE("toxin, sum phases, one frequency: the optimum is the greedy fill by b
   REQUIRE((expected.array() == cap).count() >= 1);  // and at least one cap does
   for (const char* library : {"nlopt", "ipopt"}) {
     in.search.optimiser = precise(library);
+    in.constraints.tolerance = 1e-12;  // the problem's tolerance, which the search gives the optimiser
     const PlacementResult r = optimise_placement(in, all_muscles(m), 0, 1.0);
     INFO(library << ": " << r.optimiser.message);
     CHECK(usable(r.optimiser.status));
@@ -135,6 +135,7 @@ TEST_CASE("toxin, rms phases, one output: the optimum is the closed-form water-f
   // scaled quadratic (the b_k span four decades): its doses agree to 1e-4, its objective to 1e-8.
   for (const auto& [library, dose_tolerance] : {std::pair{"ipopt", 1e-6}, std::pair{"nlopt", 1e-4}}) {
     in.search.optimiser = precise(library);
+    in.constraints.tolerance = 1e-12;  // the problem's tolerance, which the search gives the optimiser
     const PlacementResult r = optimise_placement(in, all_muscles(m), 0, 1.0);
     INFO(library << ": " << r.optimiser.message);
     CHECK(usable(r.optimiser.status));
