@@ -83,4 +83,45 @@ Eigen::MatrixXd upper_limb_hand_jacobian(const Eigen::Matrix3Xd& axes, const Upp
   return serial_chain_jacobian(axes, chain.joint_points, chain.hand);
 }
 
+Segment parse_segment(const std::string& name) {
+  if (name == "upper_arm") return Segment::upper_arm;
+  if (name == "forearm") return Segment::forearm;
+  if (name == "hand") return Segment::hand;
+  throw std::invalid_argument("unknown segment '" + name + "' (expected upper_arm, forearm or hand)");
+}
+
+std::string to_string(Segment segment) {
+  switch (segment) {
+    case Segment::upper_arm: return "upper_arm";
+    case Segment::forearm: return "forearm";
+    case Segment::hand: return "hand";
+  }
+  return "?";
+}
+
+Eigen::Vector3d attachment_position(const UpperLimbChain& chain, const AttachmentPoint& point) {
+  switch (point.segment) {
+    case Segment::upper_arm: return chain.shoulder + point.distance_m * chain.upper_arm_dir + point.offset_m;
+    case Segment::forearm: return chain.elbow + point.distance_m * chain.forearm_dir + point.offset_m;
+    case Segment::hand: return chain.wrist + point.distance_m * chain.hand_dir + point.offset_m;
+  }
+  return chain.hand;
+}
+
+Eigen::MatrixXd attachment_jacobian(const Eigen::Matrix3Xd& axes, const AttachmentPoint& point, const UpperLimbLengths& lengths) {
+  const UpperLimbChain chain = upper_limb_chain(axes, lengths);
+  const double length = point.segment == Segment::upper_arm ? lengths.upper_arm_m
+                        : point.segment == Segment::forearm ? lengths.forearm_m
+                                                            : lengths.wrist_to_hand_m;
+  if (!(point.distance_m >= 0.0 && point.distance_m <= length) || !point.offset_m.allFinite())
+    throw std::invalid_argument("attachment on the " + to_string(point.segment) + ": expected a distance from 0 to " +
+                                std::to_string(length) + " m and a finite offset, found " + std::to_string(point.distance_m) + " m");
+  Eigen::MatrixXd jacobian = serial_chain_jacobian(axes, chain.joint_points, attachment_position(chain, point));
+  // The joints that carry the segment: the shoulder's three for the upper arm, then the elbow's
+  // two for the forearm, then the wrist's two for the hand.
+  const Eigen::Index moving = point.segment == Segment::upper_arm ? 3 : point.segment == Segment::forearm ? 5 : 7;
+  jacobian.rightCols(7 - moving).setZero();
+  return jacobian;
+}
+
 }  // namespace tremor

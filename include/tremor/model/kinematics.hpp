@@ -73,4 +73,27 @@ UpperLimbChain upper_limb_chain(const Eigen::Matrix3Xd& axes, const UpperLimbLen
 /// Its angular rows are `axes` unchanged.
 Eigen::MatrixXd upper_limb_hand_jacobian(const Eigen::Matrix3Xd& axes, const UpperLimbLengths& lengths = {});
 
+/// The segments of the upper-limb chain a device can be attached to.
+enum class Segment { upper_arm, forearm, hand };
+Segment parse_segment(const std::string& name);  ///< "upper_arm", "forearm", "hand"; throws std::invalid_argument
+std::string to_string(Segment segment);
+
+/// A point on a segment: `distance_m` along the segment from its proximal joint (shoulder centre,
+/// elbow, wrist), plus an optional `offset_m` in the world frame (above) of the posture.
+struct AttachmentPoint {
+  Segment segment = Segment::hand;
+  double distance_m = 0.0;
+  Eigen::Vector3d offset_m = Eigen::Vector3d::Zero();
+};
+
+/// Where the point is in the posture the axes describe (m, shoulder centre at the origin).
+Eigen::Vector3d attachment_position(const UpperLimbChain& chain, const AttachmentPoint& point);
+
+/// The 6 x 7 Jacobian of an attachment point: the columns of the joints proximal to its segment
+/// are serial_chain_jacobian()'s, the others zero (a joint beyond the point does not move it).
+/// At the hand segment's end (distance = wrist_to_hand_m) it is upper_limb_hand_jacobian().
+/// Throws std::invalid_argument for a negative or non-finite distance, or one beyond the segment's
+/// length, besides upper_limb_chain()'s errors.
+Eigen::MatrixXd attachment_jacobian(const Eigen::Matrix3Xd& axes, const AttachmentPoint& point, const UpperLimbLengths& lengths = {});
+
 }  // namespace tremor
