@@ -13,6 +13,7 @@ packages=(
   libcli11-dev
   libbenchmark-dev
   gnuplot-nox fonts-dejavu-core
+  python3
 )
 
 missing=()

@@ -28,3 +28,33 @@ endforeach()
 add_test(NAME "installed package: find_package(tremor) and tremor::response from a consumer project"
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK=${PROJECT_BINARY_DIR}/consumer-test -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+
+# The catalogue of malformed inputs (tests/catalogue/cases.json, issue 9): one CTest case per
+# entry, "catalogue: <class>: <name>", run by tests/catalogue/run_case.py against the built tremor.
+# A case whose fix belongs to another change carries "pending" and is registered DISABLED (CTest
+# lists it as not run) until that change lands and removes the flag.
+# Debian's interpreter (scripts/install-deps.sh) first: a version manager's shim found earlier on
+# PATH can cost half a second a start, which over 150 cases is a minute of CI.
+find_program(TREMOR_PYTHON3 NAMES python3 HINTS /usr/bin NO_DEFAULT_PATH)
+if(NOT TREMOR_PYTHON3)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  set(TREMOR_PYTHON3 ${Python3_EXECUTABLE})
+endif()
+set(TREMOR_CATALOGUE ${CMAKE_CURRENT_SOURCE_DIR}/catalogue/cases.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TREMOR_CATALOGUE})
+file(READ ${TREMOR_CATALOGUE} catalogue_json)
+string(JSON catalogue_count LENGTH "${catalogue_json}" cases)
+math(EXPR catalogue_last "${catalogue_count} - 1")
+foreach(i RANGE ${catalogue_last})
+  string(JSON case_name GET "${catalogue_json}" cases ${i} name)
+  string(JSON case_class GET "${catalogue_json}" cases ${i} class)
+  string(JSON case_pending ERROR_VARIABLE no_pending GET "${catalogue_json}" cases ${i} pending)
+  set(test_name "catalogue: ${case_class}: ${case_name}")
+  add_test(NAME "${test_name}"
+           COMMAND ${TREMOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/catalogue/run_case.py --tremor $<TARGET_FILE:tremor>
+                   --source ${PROJECT_SOURCE_DIR} --work ${PROJECT_BINARY_DIR}/catalogue ${case_name})
+  set_tests_properties("${test_name}" PROPERTIES LABELS catalogue TIMEOUT 120 SKIP_RETURN_CODE 77)
+  if(no_pending STREQUAL "NOTFOUND")  # the case has "pending"
+    set_tests_properties("${test_name}" PROPERTIES DISABLED TRUE)
+  endif()
+endforeach()

@@ -79,16 +79,17 @@ TEST_CASE("cli: every core command has --help (exit 0); usage errors exit 2", "[
   CHECK(r.err == "tremor: error: --band: expected LO:HI:STEP in Hz (for example 4:12:0.5), found '4-12'\n");
   r = test::run_cli("response " + model_arg() + " --submodel muscle");
   CHECK(r.exit_code == 2);
-  CHECK(r.err == "tremor: error: unknown submodel 'muscle' (expected full, excitation, geometry, impedance or force)\n");
+  CHECK(r.err == "tremor: error: --submodel: expected one of full, excitation, geometry, impedance, force, found 'muscle'\n");
   r = test::run_cli("simulate " + model_arg() + " --muscle TRI");
   CHECK(r.exit_code == 2);
-  CHECK(r.err.rfind("tremor: error: unknown muscle 'TRI' (the model has DELT1, DELT2,", 0) == 0);
+  CHECK(r.err.rfind("tremor: error: --muscle: expected a muscle name of the model (DELT1, DELT2,", 0) == 0);
+  CHECK(r.err.find("found 'TRI'") != std::string::npos);
   r = test::run_cli("simulate " + model_arg() + " --muscle TRIlong --input saw");
   CHECK(r.exit_code == 2);
-  CHECK(r.err.rfind("tremor: error: unknown input shape 'saw'", 0) == 0);
+  CHECK(r.err == "tremor: error: --input: expected one of triangle, rectangle, squared_sine, double_squared_sine, sine, found 'saw'\n");
   r = test::run_cli("simulate " + model_arg() + " --muscle TRIlong --freq 5 --width 0.3");
   CHECK(r.exit_code == 2);
-  CHECK(r.err == "tremor: error: pulse width must lie in (0, 1/frequency] s\n");
+  CHECK(r.err == "tremor: error: --width: expected a pulse width within one period of --freq (0.2 s), found 0.3\n");
 }
 
 TEST_CASE("cli: a bad model file exits 2 with a message naming the file and the pointer", "[cli]") {
@@ -108,7 +109,7 @@ TEST_CASE("cli: a bad model file exits 2 with a message naming the file and the 
   const std::string missing = dir + "/missing.json";
   test::CliResult r = test::run_cli("response --model \"" + missing + "\"");
   CHECK(r.exit_code == 2);
-  CHECK(r.err == "tremor: error: " + missing + ": (document): expected a readable model file, found none could be opened\n");
+  CHECK(r.err == "tremor: error: " + missing + ": (document): expected a readable model file, found none could be opened (No such file or directory)\n");
 
   const std::string broken = dir + "/broken.json";
   test::write_text(broken, "{\n  \"format\": \"tremor-limb-model/1\",\n  \"name\": \"x\",\n}\n");

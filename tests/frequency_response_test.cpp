@@ -206,9 +206,22 @@ TEST_CASE("frequency_grid includes its end within step/1000 and refuses bad band
   CHECK(frequency_grid(0.0, 1.0 - 1e-3, 0.1).size() == 10);
   CHECK(frequency_grid(3.0, 3.0, 0.5) == std::vector<double>{3.0});
   CHECK(test::message_of<std::invalid_argument>([] { (void)frequency_grid(5.0, 4.0, 0.5); }) ==
-        "a frequency band needs 0 <= low <= high");
+        "expected a band with 0 <= low <= high (Hz), found low 5, high 4");
   CHECK(test::message_of<std::invalid_argument>([] { (void)frequency_grid(-1.0, 4.0, 0.5); }) ==
-        "a frequency band needs 0 <= low <= high");
-  CHECK(test::message_of<std::invalid_argument>([] { (void)frequency_grid(1.0, 4.0, 0.0); }) ==
-        "a frequency step must be positive");
+        "expected a band with 0 <= low <= high (Hz), found low -1, high 4");
+  CHECK(test::message_of<GridError>([] { (void)frequency_grid(1.0, 4.0, 0.0); }) == "expected a positive step (Hz), found a step of 0");
+  CHECK(test::message_of<GridError>([] { (void)frequency_grid(1.0, 4.0, std::nan("")); }) ==
+        "expected a positive step (Hz), found a step of nan");
+  // Counted in floating point: no step overflows an integer, and none makes the grid empty.
+  CHECK(test::message_of<GridError>([] { (void)frequency_grid(4.0, 12.0, 1e-300); }) ==
+        "expected a band of at most 100000 frequencies, found a band of about 8e+300 frequencies");
+  CHECK(test::message_of<GridError>([] { (void)frequency_grid(0.5, 1e300, 1e300); }) ==
+        "expected a high end of at most 1000000 Hz, found 1e+300 Hz");
+  // A step wider than the band would keep only its low end; one too fine for doubles near the
+  // high end would repeat frequencies.
+  CHECK(test::message_of<GridError>([] { (void)frequency_grid(4.0, 12.0, 100.0); }) ==
+        "expected a step of at most the band's width (8 Hz), found a step of 100 Hz");
+  CHECK_THAT(test::message_of<GridError>([] { (void)frequency_grid(999999.0, 999999.0000001, 1e-11); }),
+             Catch::StartsWith("expected a step that doubles resolve near 999999.0000001 Hz (distinct frequencies), found a step of 1e-11 Hz"));
+  CHECK(frequency_grid(1e6, 1e6, 1e-300) == std::vector<double>{1e6});
 }

@@ -310,7 +310,7 @@ TEST_CASE("load_model names the file: unreadable, malformed, invalid, good", "[i
   namespace fs = std::filesystem;
   const std::string dir = test::temp_dir("model-io");
   CHECK(test::message_of<InputError>([&] { (void)load_model(dir + "/absent.json"); }) ==
-        dir + "/absent.json: (document): expected a readable model file, found none could be opened");
+        dir + "/absent.json: (document): expected a readable model file, found none could be opened (No such file or directory)");
   CHECK(test::message_of<InputError>([&] { (void)load_model(dir); }) ==
         dir + ": (document): expected a readable model file, found a directory");
 

@@ -320,6 +320,20 @@ TEST_CASE("steady state of a simulated sine equals G(jw) times the hold's sinc^2
   }
 }
 
+TEST_CASE("check_time_grid counts samples in floating point and refuses records it cannot sample", "[time]") {
+  CHECK_NOTHROW(check_time_grid(3.0, 1e-3));
+  CHECK_NOTHROW(check_time_grid(999.0, 1e-3));  // 999001 samples
+  CHECK(test::message_of<GridError>([] { check_time_grid(3.0, std::nan("")); }) == "expected a positive time step (s), found nan");
+  CHECK(test::message_of<GridError>([] { check_time_grid(3.0, -1.0); }) == "expected a positive time step (s), found -1");
+  CHECK(test::message_of<GridError>([] { check_time_grid(INFINITY, 1e-3); }) == "expected a positive duration (s), found inf");
+  CHECK(test::message_of<GridError>([] { check_time_grid(3.0, 1e300); }) ==
+        "expected a time step of at most the duration (3 s), found 1e+300");
+  CHECK(test::message_of<GridError>([] { check_time_grid(2000.0, 1e-3); }) ==
+        "expected at most 1000000 time samples, found 2000001 samples (2000 s every 0.001 s)");
+  CHECK(test::message_of<GridError>([] { check_time_grid(3.0, 1e-300); }) ==
+        "expected at most 1000000 time samples, found about 3e+300 samples (3 s every 1e-300 s)");
+}
+
 TEST_CASE("simulate and impulse_responses refuse bad arguments", "[time]") {
   const LimbModel m = test::two_dof_model();
   CHECK_THROWS_AS(simulate(m, Eigen::MatrixXd::Zero(10, 2), 1e-3), std::invalid_argument);
@@ -327,7 +341,9 @@ TEST_CASE("simulate and impulse_responses refuse bad arguments", "[time]") {
   ImpulseOptions opt;
   opt.dt_s = 0.0;
   CHECK(test::message_of<std::invalid_argument>([&] { (void)impulse_responses(m, opt); }) ==
-        "time step must be positive (s)");
+        "expected a positive time step (s), found 0");
+  opt.dt_s = 1e-300;  // would overflow an integer while sizing the record
+  CHECK(test::message_of<GridError>([&] { (void)impulse_responses(m, opt); }).rfind("expected at most 1000000 time samples", 0) == 0);
   // Zero input from rest stays at rest.
   const Simulation rest = simulate(m, Eigen::MatrixXd::Zero(50, 3), 1e-3);
   CHECK(rest.displacement.cwiseAbs().maxCoeff() == 0.0);

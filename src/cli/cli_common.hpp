@@ -47,6 +47,14 @@ Command add_evaluate(CLI::App& app);
 Command add_sweep(CLI::App& app);
 Command add_optimise(CLI::App& app);
 
+/// The checks of the commands' numeric options, in the tool's wording ("--dt: expected a positive
+/// number, found nan"): CLI11's own checks let NaN through and print their range in full.
+/// `what` describes the value ("a positive time step (s)").
+CLI::Validator finite_number(const std::string& what);                          ///< any finite number
+CLI::Validator positive_number(const std::string& what);                        ///< finite and > 0
+CLI::Validator non_negative_number(const std::string& what);                    ///< finite and >= 0
+CLI::Validator integer_in(long lowest, long highest);                           ///< an integer in [lowest, highest]
+
 /// Parses "LO:HI:STEP" (Hz) into a grid; throws UsageError.
 std::vector<double> parse_band(const std::string& text);
 /// Writes text to `path` atomically, or to stdout when path is empty or "-".

@@ -4,8 +4,11 @@
 #include "tremor/io/model_io.hpp"
 #include "tremor/model/defaults.hpp"
 #include "tremor/report/core_outputs.hpp"
+#include "tremor/response/modes.hpp"
+#include "tremor/response/time_domain.hpp"
 #include "tremor/response/input_signals.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tremor::cli {
@@ -20,6 +23,27 @@ void check_format(const std::string& format, std::initializer_list<const char*> 
   throw UsageError("--format: expected " + list + ", found '" + format + "'");
 }
 
+/// `parse(text)` for a name given to `option`, refused as "OPTION: expected WHAT, found 'TEXT'".
+template <class Parse>
+auto named_value(const std::string& option, const std::string& what, const std::string& text, Parse parse) -> decltype(parse(text)) {
+  try {
+    return parse(text);
+  } catch (const std::invalid_argument&) {
+    throw UsageError(option + ": expected " + what + ", found '" + text + "'");
+  }
+}
+
+/// Refuses a time record that --dt and --duration cannot sample (see check_time_grid), naming
+/// --duration when only it was given and --dt otherwise.
+void check_record(double duration_s, double dt_s, const CLI::Option& dt, const CLI::Option& duration) {
+  try {
+    check_time_grid(duration_s, dt_s);
+  } catch (const GridError& e) {
+    const std::string option = duration.count() > 0 && dt.count() == 0 ? "--duration" : "--dt";
+    throw UsageError(option + ": expected " + e.expected() + ", found " + e.found());
+  }
+}
+
 }  // namespace
 
 Command add_response(CLI::App& app) {
@@ -31,7 +55,8 @@ Command add_response(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("response", "Frequency response G(jw) of a limb model or one of its submodels:\n"
                                                  "magnitude (output units per input unit) and phase (deg, unwrapped).");
   sub->add_option("--model", o->model, "Limb-model JSON file (problems/models/*.json)")->required();
-  sub->add_option("--freq", o->freqs, "A frequency (Hz); repeat for several")->check(CLI::NonNegativeNumber);
+  sub->add_option("--freq", o->freqs, "A frequency (Hz), at most 1e6; repeat for several")
+      ->check(non_negative_number("a frequency of at least 0 Hz"));
   sub->add_option("--band", o->band, "A frequency grid LO:HI:STEP in Hz (default 4:12:0.5 when no --freq)");
   sub->add_option("--submodel", o->submodel,
                   "full (activity->displacement, 7x15), excitation (activity->force, 15x15 diagonal),\n"
@@ -41,7 +66,11 @@ Command add_response(CLI::App& app) {
   sub->add_option("--out", o->out, "Output file (default: standard output)");
   return {sub, [o]() {
             check_format(o->format, {"json", "csv"});
-            const Submodel submodel = interpret_value([&] { return parse_submodel(o->submodel); });
+            const Submodel submodel = named_value("--submodel", "one of full, excitation, geometry, impedance, force", o->submodel, parse_submodel);
+            for (double f : o->freqs)
+              if (f > defaults::max_frequency_hz)
+                throw UsageError("--freq: expected a frequency of at most " + defaults::max_frequency_text() + ", found " +
+                                 grid_number(f));
             const LimbModel model = load_model(o->model);
             std::vector<double> freqs = o->freqs;
             if (!o->band.empty()) {
@@ -63,14 +92,22 @@ Command add_modes(CLI::App& app) {
                                               "frequency of the magnitude peak of each of the DOF x muscle pairs.");
   sub->add_option("--model", o->model, "Limb-model JSON file")->required();
   sub->add_option("--format", o->format, "text or json")->capture_default_str();
-  sub->add_option("--max-freq", o->max_hz, "Upper end of the resonance search (Hz)")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--max-freq", o->max_hz, "Upper end of the resonance search (Hz), searched every 0.02 Hz (so at most 2000 Hz)")
+      ->capture_default_str()
+      ->check(positive_number("a positive frequency (Hz)"));
   sub->add_option("--out", o->out, "Output file (default: standard output)");
   return {sub, [o]() {
             check_format(o->format, {"text", "json"});
-            const LimbModel model = load_model(o->model);
-            const ImpedanceModes modes = impedance_modes(model);
             ResonanceOptions ro;
             ro.max_frequency_hz = o->max_hz;
+            try {
+              (void)frequency_grid(0.0, ro.max_frequency_hz, ro.grid_step_hz);
+            } catch (const GridError& e) {
+              throw UsageError("--max-freq: expected " + e.expected() + " (a search every " + grid_number(ro.grid_step_hz) + " Hz), found " +
+                               e.found());
+            }
+            const LimbModel model = load_model(o->model);
+            const ImpedanceModes modes = impedance_modes(model);
             const Eigen::MatrixXd res = resonance_frequencies(model, Submodel::full, ro);
             emit(o->out, o->format == "json" ? modes_json(model, modes, res) : modes_text(model, modes, res));
             return 0;
@@ -84,15 +121,18 @@ Command add_impulse(CLI::App& app) {
                                                 "(the time after which |y| stays below 2% of its peak).");
   sub->add_option("--model", o->model, "Limb-model JSON file")->required();
   sub->add_option("--format", o->format, "json (settling times) or csv (the responses, one column per pair)")->capture_default_str();
-  sub->add_option("--dt", o->dt, "Sampling step (s)")->capture_default_str()->check(CLI::PositiveNumber);
-  sub->add_option("--duration", o->duration, "Record length (s); 0 chooses one from the slowest pole")->capture_default_str()->check(CLI::NonNegativeNumber);
+  auto* dt = sub->add_option("--dt", o->dt, "Sampling step (s)")->capture_default_str()->check(positive_number("a positive time step (s)"));
+  auto* duration = sub->add_option("--duration", o->duration, "Record length (s); 0 chooses one from the slowest pole; at most 1000000 samples")
+                       ->capture_default_str()
+                       ->check(non_negative_number("a non-negative duration (s)"));
   sub->add_option("--out", o->out, "Output file (default: standard output)");
-  return {sub, [o]() {
+  return {sub, [o, dt, duration]() {
             check_format(o->format, {"json", "csv"});
             const LimbModel model = load_model(o->model);
             ImpulseOptions io;
             io.dt_s = o->dt;
             io.duration_s = o->duration;
+            check_record(impulse_duration_s(model, io), io.dt_s, *dt, *duration);
             const ImpulseResponses imp = impulse_responses(model, io);
             emit(o->out, o->format == "json" ? impulse_json(model, imp) : impulse_csv(model, imp));
             return 0;
@@ -111,26 +151,47 @@ Command add_simulate(CLI::App& app) {
   sub->add_option("--model", o->model, "Limb-model JSON file")->required();
   sub->add_option("--muscle", o->muscles, "Muscle driven (repeat for several; 'all' for every muscle)")->required();
   sub->add_option("--input", o->input, "triangle, rectangle, squared_sine, double_squared_sine or sine")->capture_default_str();
-  sub->add_option("--freq", o->freq, "Pulse (tremor) frequency (Hz)")->capture_default_str()->check(CLI::PositiveNumber);
-  sub->add_option("--width", o->width, "Pulse width for triangle and rectangle (s)")->capture_default_str()->check(CLI::PositiveNumber);
-  sub->add_option("--amplitude", o->amplitude, "Peak activity (a.u.)")->capture_default_str();
-  sub->add_option("--duration", o->duration, "Simulated time (s)")->capture_default_str()->check(CLI::PositiveNumber);
-  sub->add_option("--dt", o->dt, "Time step (s)")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--freq", o->freq, "Pulse (tremor) frequency (Hz), below half the sampling rate 1/dt")
+      ->capture_default_str()
+      ->check(positive_number("a positive frequency (Hz)"));
+  sub->add_option("--width", o->width, "Pulse width for triangle and rectangle (s)")
+      ->capture_default_str()
+      ->check(positive_number("a positive pulse width (s)"));
+  sub->add_option("--amplitude", o->amplitude, "Peak activity (a.u.)")->capture_default_str()->check(finite_number("a finite amplitude"));
+  auto* duration = sub->add_option("--duration", o->duration, "Simulated time (s); at most 1000000 samples of --dt")
+                       ->capture_default_str()
+                       ->check(positive_number("a positive duration (s)"));
+  auto* dt = sub->add_option("--dt", o->dt, "Time step (s)")->capture_default_str()->check(positive_number("a positive time step (s)"));
   sub->add_option("--out", o->out, "CSV output file (default: standard output)");
-  return {sub, [o]() {
-            const LimbModel model = load_model(o->model);
+  return {sub, [o, dt, duration]() {
             PulseTrain train;
-            train.shape = interpret_value([&] { return parse_pulse_shape(o->input); });
+            train.shape = named_value("--input", "one of triangle, rectangle, squared_sine, double_squared_sine, sine", o->input, parse_pulse_shape);
             train.frequency_hz = o->freq;
             train.width_s = o->width;
             train.amplitude = o->amplitude;
+            if ((train.shape == PulseShape::triangle || train.shape == PulseShape::rectangle) && o->width > (1.0 / o->freq) * (1 + 1e-12))
+              throw UsageError("--width: expected a pulse width within one period of --freq (" + grid_number(1.0 / o->freq) + " s), found " +
+                               grid_number(o->width));
+            check_record(o->duration, o->dt, *dt, *duration);
+            if (o->freq >= 0.5 / o->dt)
+              throw UsageError("--freq: expected a frequency below half the sampling rate of --dt (" + grid_number(0.5 / o->dt) +
+                               " Hz), found " + grid_number(o->freq));
             interpret_value([&] { train.check(); });
+            const LimbModel model = load_model(o->model);
+            for (const auto& name : o->muscles) {
+              const auto names = model.muscle_names();
+              if (name != "all" && std::find(names.begin(), names.end(), name) == names.end()) {
+                std::string list;
+                for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+                throw UsageError("--muscle: expected a muscle name of the model (" + list + ") or all, found '" + name + "'");
+              }
+            }
             const auto steps = static_cast<Eigen::Index>(std::llround(o->duration / o->dt)) + 1;
             const Eigen::VectorXd a = sample(train, o->dt, steps);
             Eigen::MatrixXd activity = Eigen::MatrixXd::Zero(steps, model.muscle_count());
             for (const auto& name : o->muscles) {
               if (name == "all") activity.colwise() = a;
-              else activity.col(interpret_value([&] { return model.muscle_index(name); })) = a;
+              else activity.col(model.muscle_index(name)) = a;
             }
             const Simulation sim = simulate(model, activity, o->dt);
             emit(o->out, simulation_csv(model, sim));

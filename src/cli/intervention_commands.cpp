@@ -2,6 +2,7 @@
 #include "cli_common.hpp"
 
 #include "tremor/io/intervention_problem.hpp"
+#include "tremor/model/defaults.hpp"
 #include "tremor/report/evaluation_report.hpp"
 #include "tremor/report/sweep_report.hpp"
 #include "tremor/studies/evaluation_study.hpp"
@@ -56,6 +57,8 @@ Command add_evaluate(CLI::App& app) {
             };
             say("reading " + o->problem);
             const InterventionProblem problem = load_intervention_problem(o->problem);
+            if (problem.design.interventions.empty())  // refused before the results folder is made
+              throw InputError(problem.path, "/interventions", "an \"interventions\" list with at least one intervention to evaluate", "none");
             const std::string out = o->out.empty() ? "results/" + problem.name : o->out;
             const std::vector<std::string> inputs = files_read(problem);
             ResultsFolder folder(out, o->force, {inputs.begin(), inputs.end()});
@@ -125,6 +128,25 @@ Command add_sweep(CLI::App& app) {
             if (!o->scales.empty()) problem.sweep.scales = o->scales;
             if (!band.empty()) problem.sweep.frequencies_hz = band;
             if (o->no_hand_mass) problem.sweep.include_hand_mass = false;
+            // Refused before the folder is made or anything computed: additions x scales x
+            // frequencies x measured DOF, counted in floating point.
+            const double dofs = static_cast<double>(problem.model.dof_count());
+            const double additions = 3.0 * dofs + (problem.sweep.include_hand_mass && problem.model.hand_jacobian ? 1.0 : 0.0);
+            const double frequencies = problem.sweep.frequencies_hz.empty()
+                                           ? defaults::grid_point_count(defaults::tremor_band_low_hz, defaults::tremor_band_high_hz,
+                                                                        defaults::coarse_band_step_hz)
+                                           : static_cast<double>(problem.sweep.frequencies_hz.size());
+            const double ratios = additions * static_cast<double>(problem.sweep.scales.size()) * frequencies * dofs;
+            if (ratios > defaults::max_sweep_ratios) {
+              const std::string expected = "a sweep of at most " + defaults::count_text(defaults::max_sweep_ratios) +
+                                           " tremor ratios (additions x scales x frequencies x DOF)";
+              const std::string found = defaults::count_text(ratios) + " (" + defaults::count_text(additions) + " x " +
+                                        std::to_string(problem.sweep.scales.size()) + " x " + defaults::count_text(frequencies) + " x " +
+                                        defaults::count_text(dofs) + ")";
+              if (!o->scales.empty() || !o->band.empty())
+                throw UsageError(std::string(o->scales.empty() ? "--band" : "--scales") + ": expected " + expected + ", found " + found);
+              throw InputError(problem.path, "/sweep", expected, found);
+            }
             const std::string out = o->out.empty() ? "results/" + problem.name : o->out;
             const std::vector<std::string> inputs = files_read(problem);
             ResultsFolder folder(out, o->force, {inputs.begin(), inputs.end()});

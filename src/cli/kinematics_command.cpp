@@ -50,10 +50,10 @@ Command add_derive_jacobian(CLI::App& app) {
   sub->add_option("--axes-from", o->axes_from, "Limb-model JSON file in the same posture whose hand Jacobian gives the axes")
       ->required();
   sub->add_option("--upper-arm", o->lengths.upper_arm_m, "Shoulder centre to elbow (m)")
-      ->capture_default_str()->check(CLI::PositiveNumber);
-  sub->add_option("--forearm", o->lengths.forearm_m, "Elbow to wrist (m)")->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(positive_number("a positive length (m)"));
+  sub->add_option("--forearm", o->lengths.forearm_m, "Elbow to wrist (m)")->capture_default_str()->check(positive_number("a positive length (m)"));
   sub->add_option("--hand", o->lengths.wrist_to_hand_m, "Wrist to hand centre of mass (m)")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(positive_number("a positive length (m)"));
   sub->add_option("--out", o->out, "Output model file (may be the --model file itself)")->required();
   return {sub, [o]() {
             LimbModel model = load_model(o->model);

@@ -8,6 +8,9 @@
 #include "tremor/response/frequency_response.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -17,20 +20,51 @@
 
 namespace tremor::cli {
 
+namespace {
+
+/// A validator that parses its option's text as a double and refuses it unless `accept` holds.
+CLI::Validator number_check(const std::string& what, bool (*accept)(double)) {
+  return CLI::Validator(
+      [what, accept](std::string& text) -> std::string {
+        double v = 0;
+        if (!CLI::detail::lexical_cast(text, v) || !accept(v)) return "expected " + what + ", found " + text;
+        return {};
+      },
+      "", "");
+}
+
+}  // namespace
+
+CLI::Validator finite_number(const std::string& what) {
+  return number_check(what, [](double v) { return std::isfinite(v); });
+}
+CLI::Validator positive_number(const std::string& what) {
+  return number_check(what, [](double v) { return std::isfinite(v) && v > 0; });
+}
+CLI::Validator non_negative_number(const std::string& what) {
+  return number_check(what, [](double v) { return std::isfinite(v) && v >= 0; });
+}
+CLI::Validator integer_in(long lowest, long highest) {
+  return CLI::Validator(
+      [lowest, highest](std::string& text) -> std::string {
+        long v = 0;
+        if (!CLI::detail::lexical_cast(text, v) || v < lowest || v > highest)
+          return "expected an integer from " + std::to_string(lowest) + " to " + std::to_string(highest) + ", found " + text;
+        return {};
+      },
+      "INT in [" + std::to_string(lowest) + " - " + std::to_string(highest) + "]", "");
+}
+
 std::vector<double> parse_band(const std::string& text) {
   double lo = 0, hi = 0, step = 0;
   char c1 = 0, c2 = 0;
   std::istringstream in(text);
   if (!(in >> lo >> c1 >> hi >> c2 >> step) || c1 != ':' || c2 != ':' || !in.eof())
     throw UsageError("--band: expected LO:HI:STEP in Hz (for example 4:12:0.5), found '" + text + "'");
-  const double points = tremor::defaults::grid_point_count(lo, hi, step);
-  if (step > 0 && !(points <= tremor::defaults::max_grid_points))
-    throw UsageError("--band: expected " + tremor::defaults::grid_limit_text() + ", found " + tremor::defaults::grid_size_text(points) +
-                     " in '" + text + "'");
   try {
     return frequency_grid(lo, hi, step);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError("--band: " + std::string(e.what()) + ", found '" + text + "'");
+  } catch (const GridError& e) {
+    throw UsageError("--band: expected " + e.expected() + ", found " + e.found() + " in '" + text + "'");
   }
 }
 
@@ -38,6 +72,8 @@ void emit(const std::string& path, const std::string& text) {
   if (path.empty() || path == "-") {
     std::cout << text;
     std::cout.flush();
+    // A full disk or a closed pipe: the output is incomplete, so the run has failed.
+    if (!std::cout) throw OutputError(std::string("cannot write standard output: ") + std::strerror(errno));
   } else {
     write_file_atomically(path, text);
   }
@@ -69,6 +105,16 @@ int main(int argc, char** argv) {
                "suppression interventions. Exit codes: 0 success, 1 failed run or internal error, 2 bad input.",
                "tremor"};
   app.require_subcommand(1);
+  // A bad command line reads like every other refusal: "tremor: error: --dt: expected ..., found ...".
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    std::string what = e.what();
+    if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {  // "The following arguments were not expected: ..."
+      const auto colon = what.find(": ");
+      what = "expected only the options and arguments of the command (see --help), found " +
+             (colon == std::string::npos ? what : what.substr(colon + 2));
+    }
+    return "tremor: error: " + what + "\nRun with --help for more information.\n";
+  });
   app.set_version_flag("--version", std::string("tremor 0.1.0"));
   std::vector<Command> commands{add_response(app), add_modes(app), add_impulse(app), add_simulate(app), add_derive_jacobian(app),
                                 add_analyse(app), add_evaluate(app), add_sweep(app), add_optimise(app)};

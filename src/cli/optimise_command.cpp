@@ -26,7 +26,7 @@ Command add_optimise(CLI::App& app) {
   add_folder_options(sub, *o, "Intervention problem JSON with \"candidates\" and \"search\" (problems/default.json, ...)");
   sub->add_option("--library", o->library, "Override the problem's optimiser library: nlopt or ipopt");
   sub->add_option("--algorithm", o->algorithm, "Override the NLopt algorithm (LD_SLSQP, LD_MMA, LN_COBYLA, LN_BOBYQA, GN_DIRECT_L, ...)");
-  sub->add_option("--threads", o->threads, "Placements optimised at once (default: the problem's, 2)")->check(CLI::Range(1, 64));
+  sub->add_option("--threads", o->threads, "Placements optimised at once (default: the problem's, 2)")->check(integer_in(1, 64));
   return {sub, [o]() {
             const auto start = std::chrono::steady_clock::now();
             InterventionProblem problem = load_intervention_problem(o->problem);

@@ -2,6 +2,8 @@
 
 #include "json_reader.hpp"
 #include "tremor/io/model_io.hpp"
+#include "tremor/response/frequency_response.hpp"
+#include "tremor/response/time_domain.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -36,8 +38,7 @@ PulseTrain read_train(const Node& node, double default_frequency) {
   try {
     t.check();
   } catch (const std::invalid_argument& e) {
-    node.fail("a pulse width within one period (1/frequency)",
-              "width " + std::to_string(t.width_s) + " s at " + std::to_string(t.frequency_hz) + " Hz");
+    node.fail("a pulse width within one period (1/frequency)", "width " + grid_number(t.width_s) + " s at " + grid_number(t.frequency_hz) + " Hz");
   }
   return t;
 }
@@ -55,10 +56,24 @@ void read_band(const Node& b, StudyOptions& o) {
   o.band_low_hz = b.at("low").non_negative_number();
   o.band_high_hz = b.at("high").positive_number();
   if (auto s = b.find("step")) o.band_step_hz = s->positive_number();
-  if (o.band_high_hz < o.band_low_hz) b.at("high").fail("a value at least low (" + std::to_string(o.band_low_hz) + ")");
-  const double points = defaults::grid_point_count(o.band_low_hz, o.band_high_hz, o.band_step_hz);
-  if (!(points <= defaults::max_grid_points))
-    b.fail(defaults::grid_limit_text(), defaults::grid_size_text(points));
+  if (o.band_high_hz < o.band_low_hz) b.at("high").fail("a value at least low (" + grid_number(o.band_low_hz) + ")");
+  try {
+    (void)frequency_grid(o.band_low_hz, o.band_high_hz, o.band_step_hz);  // the grid the study will build
+  } catch (const GridError& e) {
+    b.fail(e.expected(), e.found());
+  }
+}
+
+/// A time record's step and duration (`dt_key`, `duration_key` in `node`): refused at the key the
+/// user gave (the step when both or neither), with check_time_grid's reason.
+void check_record(const Node& node, const char* dt_key, const char* duration_key, double duration_s, double dt_s) {
+  try {
+    check_time_grid(duration_s, dt_s);
+  } catch (const GridError& e) {
+    const bool duration_only = node.find(duration_key) && !node.find(dt_key);
+    const Node at = duration_only ? node.at(duration_key) : node.find(dt_key) ? node.at(dt_key) : node;
+    at.fail(e.expected(), e.found());
+  }
 }
 
 std::vector<Analysis> read_analyses(const Node& a) {
@@ -101,12 +116,20 @@ void read_time_domain(const Node& td, const LimbModel& model, StudyOptions& o) {
   o.time_domain_train = read_train(Node(train, td.file(), td.pointer()), 5.0);
   if (auto d = td.find("duration_s")) o.time_domain_duration_s = d->positive_number();
   if (auto dt = td.find("dt_s")) o.time_step_s = dt->positive_number();
+  check_record(td, "dt_s", "duration_s", o.time_domain_duration_s, o.time_step_s);
+  const double nyquist = 0.5 / o.time_step_s;
+  if (o.time_domain_train.frequency_hz >= nyquist) {
+    const Node at = td.find("frequency_hz") ? td.at("frequency_hz") : td;
+    at.fail("a pulse frequency below half the sampling rate of dt_s (" + grid_number(nyquist) + " Hz)",
+            grid_number(o.time_domain_train.frequency_hz) + " Hz");
+  }
 }
 
-void read_impulse(const Node& im, ImpulseOptions& impulse) {
+void read_impulse(const Node& im, const LimbModel& model, ImpulseOptions& impulse) {
   im.allow_only({"dt_s", "duration_s"});
   if (auto dt = im.find("dt_s")) impulse.dt_s = dt->positive_number();
   if (auto d = im.find("duration_s")) impulse.duration_s = d->non_negative_number();
+  check_record(im, "dt_s", "duration_s", impulse_duration_s(model, impulse), impulse.dt_s);
 }
 
 /// "sensitivity/postures": models with the same DOF and muscles as the problem's model.
@@ -134,7 +157,7 @@ void read_pulse_inputs(const Node& s, StudyOptions& o) {
     o.pulse_widths_s.clear();
     for (std::size_t i = 0; i < pw->size(); ++i) {
       const double w = pw->at(i).positive_number();
-      if (w > 1.0 / o.pulse_frequency_hz) pw->at(i).fail("a width within one period (" + std::to_string(1.0 / o.pulse_frequency_hz) + " s)");
+      if (w > 1.0 / o.pulse_frequency_hz) pw->at(i).fail("a width within one period (" + grid_number(1.0 / o.pulse_frequency_hz) + " s)");
       o.pulse_widths_s.push_back(w);
     }
   }
@@ -192,12 +215,15 @@ AnalysisProblem load_analysis_problem(const std::string& path) {
   if (auto in = root.find("input")) o.input = read_input_kind(*in);
   if (o.input == Submodel::impedance) o.time_domain_input = p.model.dof_names.back();
   if (auto b = root.find("band_hz")) read_band(*b, o);
-  if (auto f = root.find("reference_frequency_hz")) o.reference_frequency_hz = f->positive_number();
+  if (auto f = root.find("reference_frequency_hz")) {
+    o.reference_frequency_hz = f->positive_number();
+    if (o.reference_frequency_hz > defaults::max_frequency_hz) f->fail("a frequency of at most " + defaults::max_frequency_text());
+  }
   if (auto a = root.find("analyses")) o.analyses = read_analyses(*a);
   if (auto d = root.find("distal_dofs")) o.distal_dofs = read_names(*d, p.model.dof_names, "DOF name");
   if (auto f = root.find("forearm_muscles")) o.forearm_muscles = read_names(*f, p.model.muscle_names(), "muscle name");
   if (auto td = root.find("time_domain")) read_time_domain(*td, p.model, o);
-  if (auto im = root.find("impulse")) read_impulse(*im, o.impulse);
+  if (auto im = root.find("impulse")) read_impulse(*im, p.model, o.impulse);
   if (auto s = root.find("sensitivity")) read_sensitivity(*s, p);
   return p;
 }

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
+#include <map>
 #include <optional>
 #include <set>
 
@@ -39,10 +41,18 @@ std::vector<double> read_band(const Node& b) {
   const double hi = b.at("high").non_negative_number();
   if (hi < lo) b.at("high").fail("a value of at least low (" + num(lo) + ")");
   const double step = b.find("step") ? b.at("step").positive_number() : defaults::problem_band_step_hz;
-  const double points = defaults::grid_point_count(lo, hi, step);
-  if (!(points <= defaults::max_grid_points))
-    b.fail(defaults::grid_limit_text(), defaults::grid_size_text(points));
-  return frequency_grid(lo, hi, step);
+  try {
+    return frequency_grid(lo, hi, step);
+  } catch (const GridError& e) {  // too many points, a step wider than the band, a high end beyond the limit
+    b.fail(e.expected(), e.found());
+  }
+}
+
+/// A frequency at which G(jw) is evaluated: positive and at most defaults::max_frequency_hz.
+double read_frequency(const Node& node) {
+  const double f = node.positive_number();
+  if (f > defaults::max_frequency_hz) node.fail("a frequency of at most " + defaults::max_frequency_text());
+  return f;
 }
 
 // A named variable {"value", "lower", "upper"} (or a bare number: the value, bounds [0, value]).
@@ -131,6 +141,8 @@ void read_objective_input(const Node& in, const LimbModel& model, TremorObjectiv
       s.input_amplitude(model.muscle_index(it.key())) = item.non_negative_number();
     }
   }
+  // No tremor in any muscle: the objective would be zero whatever the design.
+  if (s.input_amplitude.maxCoeff() <= 0) in.fail("a positive amplitude in at least one muscle", "every amplitude 0");
   if (auto ph = in.find("phases_deg")) {
     ph->expect_object();
     s.input_phase_rad = Eigen::VectorXd::Zero(model.muscle_count());
@@ -157,6 +169,8 @@ void read_objective_output(const Node& out, const LimbModel& model, TremorObject
       check_place(item, InterventionKind::joint_impedance, item.string(), model);
       s.output_weights(model.dof_index(item.string())) = 1.0;
     }
+    // No DOF measured: the objective would be zero whatever the design.
+    if (d->size() == 0) d->fail("at least one DOF");
   } else if (auto w = out.find("dof_weights")) {
     w->expect_object();
     s.output_weights = Eigen::VectorXd::Zero(model.dof_count());
@@ -165,6 +179,7 @@ void read_objective_output(const Node& out, const LimbModel& model, TremorObject
       check_place(item, InterventionKind::joint_impedance, it.key(), model);
       s.output_weights(model.dof_index(it.key())) = item.non_negative_number();
     }
+    if (!(s.output_weights.maxCoeff() > 0)) w->fail("at least one positive weight", "every weight 0");
   }
 }
 
@@ -178,13 +193,13 @@ void read_objective_frequency(const Node& f, TremorObjectiveSpec& s) {
     agg.fail("one of single, mean, weighted, max, smooth_max");
   }
   if (s.aggregation == FrequencyAggregation::single) {
-    s.frequencies_hz = {f.at("frequency_hz").positive_number()};
+    s.frequencies_hz = {read_frequency(f.at("frequency_hz"))};
   } else if (auto b = f.find("band_hz")) {
     s.frequencies_hz = read_band(*b);
   } else {
     s.frequencies_hz.clear();
     const Node fs = f.at("frequencies_hz");
-    for (std::size_t i = 0; i < fs.size(); ++i) s.frequencies_hz.push_back(fs.at(i).positive_number());
+    for (std::size_t i = 0; i < fs.size(); ++i) s.frequencies_hz.push_back(read_frequency(fs.at(i)));
     if (s.frequencies_hz.empty()) fs.fail("at least one frequency");
   }
   if (s.aggregation == FrequencyAggregation::weighted) {
@@ -262,11 +277,7 @@ OptimiserSpec read_optimiser(const Node& node) {
   if (auto a = node.find("local_algorithm")) o.local_algorithm = a->string();
   if (auto t = node.find("relative_tolerance")) o.relative_tolerance = t->positive_number();
   if (auto t = node.find("constraint_tolerance")) o.constraint_tolerance = t->positive_number();
-  if (auto e = node.find("max_evaluations")) {
-    const long v = e->integer();
-    if (v < 1) e->fail("a positive integer");
-    o.max_evaluations = static_cast<int>(v);
-  }
+  if (auto e = node.find("max_evaluations")) o.max_evaluations = static_cast<int>(e->integer(1, std::numeric_limits<int>::max()));
   if (auto v = node.find("verbose")) o.verbose = v->boolean();
   return o;
 }
@@ -330,11 +341,16 @@ Intervention read_intervention(const Node& node, const InterventionProblem& p) {
 
 /// One entry of "candidates": a device the search may place, with a name not used before (in
 /// `names`), the places it may go and its variables' bounds.
-Candidate read_candidate(const Node& node, const InterventionProblem& p, std::set<std::string>& names) {
+Candidate read_candidate(const Node& node, const InterventionProblem& p, std::map<std::string, std::string>& names) {
   Candidate c;
   c.kind = read_kind(node);
-  c.name = node.find("name") ? node.at("name").string() : to_string(c.kind);
-  if (!names.insert(c.name).second) node.at("name").fail("a candidate name not used before", "'" + c.name + "' again");
+  const bool named = node.find("name").has_value();
+  c.name = named ? node.at("name").string() : to_string(c.kind);
+  if (const auto [first, fresh] = names.emplace(c.name, node.pointer()); !fresh) {
+    if (named) node.at("name").fail("a candidate name not used before", "a duplicate of '" + c.name + "' (" + first->second + ")");
+    node.fail("a \"name\" for each candidate of the same kind (a candidate without one is named after its kind)",
+              "a duplicate of the name '" + c.name + "' (" + first->second + ")");
+  }
   switch (c.kind) {
     case InterventionKind::joint_impedance:
       node.allow_only({"kind", "name", "dofs", "inertia", "damping", "stiffness"});
@@ -392,8 +408,9 @@ void read_search(const Node& se, SearchSpec& s) {
 std::optional<SearchSpec> read_search_spec(const Node& root, const InterventionProblem& p) {
   if (auto cs = root.find("candidates")) {
     SearchSpec s;
-    std::set<std::string> names;
+    std::map<std::string, std::string> names;  // name -> pointer of the candidate that has it
     for (std::size_t i = 0; i < cs->size(); ++i) s.candidates.push_back(read_candidate(cs->at(i), p, names));
+    if (s.candidates.empty()) cs->fail("at least one candidate intervention");
     if (auto se = root.find("search")) read_search(*se, s);
     return s;
   }

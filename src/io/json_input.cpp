@@ -1,6 +1,9 @@
 #include "json_reader.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <limits>
 #include <filesystem>
 #include <fstream>
@@ -90,9 +93,55 @@ class PathTracker {
   std::vector<Frame> frames_;
 };
 
+/// Offset of the first byte of `text` that is not part of well-formed UTF-8 (or is NUL, which
+/// JSON text never holds), or npos.
+std::size_t first_bad_byte(const std::string& text) {
+  const auto* b = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const unsigned char c = b[i];
+    if (c == 0) return i;
+    if (c < 0x80) { ++i; continue; }
+    std::size_t extra = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // range of the first continuation byte
+    if (c >= 0xC2 && c <= 0xDF) extra = 1;
+    else if (c == 0xE0) { extra = 2; lo = 0xA0; }
+    else if ((c >= 0xE1 && c <= 0xEC) || c == 0xEE || c == 0xEF) extra = 2;
+    else if (c == 0xED) { extra = 2; hi = 0x9F; }  // no UTF-16 surrogates
+    else if (c == 0xF0) { extra = 3; lo = 0x90; }
+    else if (c >= 0xF1 && c <= 0xF3) extra = 3;
+    else if (c == 0xF4) { extra = 3; hi = 0x8F; }
+    else return i;
+    for (std::size_t k = 1; k <= extra; ++k) {
+      if (i + k >= n) return i;
+      const unsigned char d = b[i + k];
+      if (k == 1 ? (d < lo || d > hi) : (d < 0x80 || d > 0xBF)) return i;
+    }
+    i += extra + 1;
+  }
+  return std::string::npos;
+}
+
+/// "line L, column C" of a byte offset (columns count bytes).
+std::string line_and_column(const std::string& text, std::size_t offset) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(col);
+}
+
 }  // namespace
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
+  // Checked first, so that no message echoes a broken byte: nlohmann's "last read" would.
+  if (const std::size_t bad = first_bad_byte(text); bad != std::string::npos) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned>(static_cast<unsigned char>(text[bad])));
+    throw InputError(source, "", "UTF-8 text", std::string("the byte ") + hex + " at " + line_and_column(text, bad) +
+                                                  (text[bad] == 0 ? " (JSON text holds no NUL bytes)" : ", which is not UTF-8"));
+  }
   PathTracker path(source);
   try {
     return nlohmann::json::parse(text, [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
@@ -126,7 +175,7 @@ nlohmann::json read_json_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "a readable file", "a directory");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "a readable file", "none could be opened");
+  if (!in) throw InputError(path, "", "a readable file", std::string("none could be opened (") + std::strerror(errno) + ")");
   std::ostringstream text;
   text << in.rdbuf();
   return parse_json_text(text.str(), path);

@@ -2,6 +2,8 @@
 
 #include "json_reader.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -70,7 +72,7 @@ LimbModel load_model(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "a readable model file", "a directory");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "a readable model file", "none could be opened");
+  if (!in) throw InputError(path, "", "a readable model file", std::string("none could be opened (") + std::strerror(errno) + ")");
   std::ostringstream text;
   text << in.rdbuf();
   return parse_model(text.str(), path);

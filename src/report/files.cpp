@@ -63,26 +63,46 @@ void remove_stale_folders(const fs::path& parent, const std::string& target_name
 
 }  // namespace
 
+namespace {
+
+// Writes straight into something that is not a regular file (a device such as /dev/full or
+// /dev/stdout, a pipe): it cannot be replaced by a rename, and must not be, so its own write
+// errors decide.
+void write_in_place(const fs::path& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw OutputError("cannot write " + path.string() + ": " + std::strerror(errno));
+  out << content;
+  out.flush();
+  if (!out) throw OutputError("cannot write " + path.string() + ": " + std::strerror(errno));
+}
+
+}  // namespace
+
 void write_file_atomically(const fs::path& path, const std::string& content) {
-  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::error_code ec;
+  const fs::file_status existing = fs::status(path, ec);
+  if (fs::is_directory(existing)) throw OutputError("cannot write " + path.string() + ": it is a folder");
+  if (fs::exists(existing) && !fs::is_regular_file(existing)) return write_in_place(path, content);
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   fs::create_directories(dir, ec);
   const fs::path temp = dir / ("." + path.filename().string() + ".tmp-" + unique_suffix());
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw OutputError("cannot write " + temp.string());
+    if (!out) throw OutputError("cannot write " + path.string() + ": " + std::strerror(errno));
     out << content;
     out.flush();
     if (!out) {
+      const int error = errno;
       out.close();
       fs::remove(temp, ec);
-      throw OutputError("cannot write " + path.string() + " (disk full?)");
+      throw OutputError("cannot write " + path.string() + ": " + std::strerror(error) + " (disk full?)");
     }
   }
   fs::rename(temp, path, ec);
   if (ec) {
+    const std::string reason = ec.message();
     fs::remove(temp, ec);
-    throw OutputError("cannot move " + temp.string() + " to " + path.string());
+    throw OutputError("cannot move " + temp.string() + " to " + path.string() + ": " + reason);
   }
 }
 
@@ -118,11 +138,22 @@ ResultsFolder::ResultsFolder(fs::path target, bool force, const std::vector<fs::
   refuse_inputs_inside(target_, inputs);
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   std::error_code ec;
+  for (fs::path p = parent; !p.empty() && !fs::exists(fs::symlink_status(p, ec)); p = p.parent_path()) created_ = p;
   fs::create_directories(parent, ec);
+  if (ec || !fs::is_directory(parent)) {
+    const std::string reason = ec ? ec.message() : "not a folder";
+    remove_created();
+    throw OutputError("cannot create the results folder " + target_.string() + ": " + parent.string() + ": " + reason);
+  }
   // One writer per target at a time: the lock covers the existence check, the staging folder and
   // the final renames, so two runs with --force cannot interleave their moves.
   lock_path_ = parent / ("." + target_.filename().string() + ".lock");
-  lock_fd_ = lock_exclusively(lock_path_);
+  try {
+    lock_fd_ = lock_exclusively(lock_path_);
+  } catch (...) {
+    remove_created();
+    throw;
+  }
   if (lock_fd_ < 0)
     throw OutputError("another tremor run is writing " + target_.string() + " (it holds " + lock_path_.string() +
                       "); wait for it to finish or choose another --out");
@@ -131,6 +162,7 @@ ResultsFolder::ResultsFolder(fs::path target, bool force, const std::vector<fs::
     refuse_foreign_target(target_);
   } catch (...) {
     release_lock();
+    remove_created();
     throw;
   }
   remove_stale_folders(parent, target_.filename().string());
@@ -138,6 +170,7 @@ ResultsFolder::ResultsFolder(fs::path target, bool force, const std::vector<fs::
   fs::create_directories(staging_, ec);
   if (ec) {
     release_lock();
+    remove_created();
     throw OutputError("cannot create " + staging_.string() + ": " + ec.message());
   }
   write(results_marker_name, "tremor results folder: replaced only by tremor's --force\n");
@@ -149,6 +182,18 @@ ResultsFolder::~ResultsFolder() {
     fs::remove_all(staging_, ec);
   }
   release_lock();
+  if (!committed_) remove_created();
+}
+
+void ResultsFolder::remove_created() {
+  if (created_.empty()) return;
+  // Innermost first; fs::remove leaves a folder that is not empty (another run's results).
+  std::error_code ec;
+  const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+  for (fs::path p = parent; !p.empty(); p = p.parent_path()) {
+    if (!fs::remove(p, ec) || p == created_) break;
+  }
+  created_.clear();
 }
 
 void ResultsFolder::release_lock() {
@@ -159,7 +204,15 @@ void ResultsFolder::release_lock() {
 }
 
 void ResultsFolder::write(const std::string& name, const std::string& content) const {
-  write_file_atomically(staging_ / name, content);
+  try {
+    write_file_atomically(staging_ / name, content);
+  } catch (const OutputError& e) {
+    // Name the file the user asked for: the staging folder is gone once the run fails.
+    std::string message = e.what();
+    const std::string staged = (staging_ / name).string();
+    if (const auto at = message.find(staged); at != std::string::npos) message.replace(at, staged.size(), (target_ / name).string());
+    throw OutputError(message);
+  }
 }
 
 void ResultsFolder::commit() {

@@ -1,5 +1,6 @@
 #include "tremor/response/frequency_response.hpp"
 
+#include "tremor/model/defaults.hpp"
 #include "tremor/response/response_batch.hpp"
 
 #include "simd.hpp"
@@ -873,11 +874,22 @@ MagnitudePhase magnitude_phase(const FrequencySweep& s) {
 
 std::vector<double> frequency_grid(double lo, double hi, double step) {
   if (!(std::isfinite(lo) && std::isfinite(hi) && lo >= 0 && hi >= lo))
-    throw std::invalid_argument("a frequency band needs 0 <= low <= high");
-  if (!(std::isfinite(step) && step > 0)) throw std::invalid_argument("a frequency step must be positive");
+    throw GridError("a band with 0 <= low <= high (Hz)", "low " + grid_number(lo) + ", high " + grid_number(hi));
+  if (!(std::isfinite(step) && step > 0)) throw GridError("a positive step (Hz)", "a step of " + grid_number(step));
+  const double points = defaults::grid_point_count(lo, hi, step);
+  if (!(points <= defaults::max_grid_points)) throw GridError(defaults::grid_limit_text(), defaults::grid_size_text(points));
+  if (hi > defaults::max_frequency_hz) throw GridError("a high end of at most " + defaults::max_frequency_text(), grid_number(hi) + " Hz");
+  if (hi > lo && points < 2)
+    throw GridError("a step of at most the band's width (" + grid_number(hi - lo) + " Hz)", "a step of " + grid_number(step) + " Hz");
   std::vector<double> out;
-  const auto count = static_cast<long>(std::floor((hi - lo) / step + 1e-3));
-  for (long i = 0; i <= count; ++i) out.push_back(lo + static_cast<double>(i) * step);
+  out.reserve(static_cast<std::size_t>(points));
+  for (long i = 0; i < static_cast<long>(points); ++i) {
+    const double f = lo + static_cast<double>(i) * step;
+    if (!out.empty() && !(f > out.back()))
+      throw GridError("a step that doubles resolve near " + grid_number(hi) + " Hz (distinct frequencies)",
+                      "a step of " + grid_number(step) + " Hz, which repeats " + grid_number(f) + " Hz");
+    out.push_back(f);
+  }
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "tremor/response/time_domain.hpp"
 
+#include "tremor/model/defaults.hpp"
+
 #include "tremor/response/modes.hpp"
 
 #include <unsupported/Eigen/MatrixFunctions>
@@ -55,9 +57,25 @@ double slowest_decay_rate(const LimbModel& model) {
   return sigma;
 }
 
+void check_time_grid(double duration_s, double dt_s) {
+  if (!(std::isfinite(dt_s) && dt_s > 0)) throw GridError("a positive time step (s)", grid_number(dt_s));
+  if (!(std::isfinite(duration_s) && duration_s > 0)) throw GridError("a positive duration (s)", grid_number(duration_s));
+  if (dt_s > duration_s)
+    throw GridError("a time step of at most the duration (" + grid_number(duration_s) + " s)", grid_number(dt_s));
+  const double samples = std::ceil(duration_s / dt_s) + 1.0;  // at least what simulate and impulse_responses size
+  if (!(samples <= defaults::max_time_samples))
+    throw GridError("at most " + std::to_string(static_cast<long long>(defaults::max_time_samples)) + " time samples",
+                    defaults::count_text(samples) + " samples (" + grid_number(duration_s) + " s every " +
+                        grid_number(dt_s) + " s)");
+}
+
+double impulse_duration_s(const LimbModel& model, const ImpulseOptions& opt) {
+  return opt.duration_s > 0 ? opt.duration_s : 2.0 * std::log(1000.0) / slowest_decay_rate(model);
+}
+
 ImpulseResponses impulse_responses(const LimbModel& model, const ImpulseOptions& opt) {
-  if (!(std::isfinite(opt.dt_s) && opt.dt_s > 0)) throw std::invalid_argument("time step must be positive (s)");
-  const double duration = opt.duration_s > 0 ? opt.duration_s : 2.0 * std::log(1000.0) / slowest_decay_rate(model);
+  const double duration = impulse_duration_s(model, opt);
+  check_time_grid(duration, opt.dt_s);
   const auto steps = static_cast<Eigen::Index>(std::ceil(duration / opt.dt_s)) + 1;
   const StateSpace ss = state_space(model, opt.input);
   const Eigen::MatrixXd phi = (ss.a * opt.dt_s).exp();

@@ -204,12 +204,14 @@ TimeDomainProgression time_domain_progression(const StudyContext& c) {
   td.train = opt.time_domain_train;
   td.train.check();
   const Eigen::Index col = c.torque ? c.model.dof_index(td.input) : c.model.muscle_index(td.input);
+  check_time_grid(opt.time_domain_duration_s, opt.time_step_s);
   const auto steps = static_cast<Eigen::Index>(std::llround(opt.time_domain_duration_s / opt.time_step_s)) + 1;
   Eigen::MatrixXd u = Eigen::MatrixXd::Zero(steps, c.p);
   u.col(col) = sample(td.train, opt.time_step_s, steps);
   td.simulation = simulate(c.model, u, opt.time_step_s, c.input);
   // The steady state is read over the last full period of the train (or the whole run if shorter).
-  const auto per = std::min<Eigen::Index>(steps, static_cast<Eigen::Index>(std::llround(1.0 / (td.train.frequency_hz * opt.time_step_s))));
+  const double period_samples = std::round(1.0 / (td.train.frequency_hz * opt.time_step_s));  // in double: no overflow
+  const Eigen::Index per = period_samples >= static_cast<double>(steps) ? steps : std::max<Eigen::Index>(1, static_cast<Eigen::Index>(period_samples));
   const Eigen::MatrixXd last = td.simulation.displacement.bottomRows(per);
   td.steady_peak_to_peak_rad = last.colwise().maxCoeff() - last.colwise().minCoeff();
   return td;

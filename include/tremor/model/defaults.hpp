@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <string>
 #include <vector>
@@ -57,17 +58,40 @@ constexpr double objective_band_step_hz = 1.0;
 /// a band beyond it is refused before any work, since every point costs a solve per model.
 constexpr double max_grid_points = 100000;
 
+/// Highest frequency of any grid or evaluation point (Hz): far above every resonance of a limb,
+/// and far below where (2 pi f)^2 overflows a double (about 2e153 Hz).
+constexpr double max_frequency_hz = 1e6;
+/// "1000000 Hz", for a refusal.
+inline std::string max_frequency_text() { return std::to_string(static_cast<long long>(max_frequency_hz)) + " Hz"; }
+
+/// Most samples a time record may have (`simulate`, `impulse`, and an analysis problem's
+/// time_domain and impulse): duration / step + 1, refused beyond this before any work. A sample
+/// of an impulse record holds 7 x 15 numbers, so the limit keeps a record under about 1 GB.
+constexpr double max_time_samples = 1000000;
+
+/// Most tremor ratios a sweep may compute: (3 kinds x DOF + a hand mass) x scales x frequencies
+/// x measured DOF. Each is a number in sweep.json and a row of a CSV, so the limit keeps the
+/// results folder under about a gigabyte; the shipped sweep has 7854.
+constexpr double max_sweep_ratios = 10000000;
+
 /// Points of the grid lo, lo + step, ..., hi, counted in floating point so that no extreme step
 /// or band overflows an integer (frequency_grid's tolerance of step/1000 included).
 inline double grid_point_count(double lo_hz, double hi_hz, double step_hz) {
   return std::floor((hi_hz - lo_hz) / step_hz + 1e-3) + 1.0;
 }
 
-/// "a band of N frequencies" for a refusal, N counted by grid_point_count (capped at 9e18, where
-/// a double no longer names a whole count).
-inline std::string grid_size_text(double points) {
-  return "a band of " + std::to_string(static_cast<long long>(std::min(points, 9e18))) + " frequencies";
+/// A count for a refusal: exact up to 1e15, then "about 2e+300", and "more than 1e308" for one
+/// that overflowed (a count computed in floating point may be any of these).
+inline std::string count_text(double count) {
+  if (count < 1e15) return std::to_string(static_cast<long long>(count));
+  if (!std::isfinite(count)) return "more than 1e308";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "about %.3g", count);
+  return buffer;
 }
+
+/// "a band of N frequencies" for a refusal, N counted by grid_point_count.
+inline std::string grid_size_text(double points) { return "a band of " + count_text(points) + " frequencies"; }
 /// "a band of at most 100000 frequencies".
 inline std::string grid_limit_text() { return "a band of at most " + std::to_string(static_cast<long long>(max_grid_points)) + " frequencies"; }
 

@@ -25,7 +25,8 @@ inline constexpr const char* results_marker_name = ".tremor-results";
 /// A results folder under construction: everything is written into a hidden staging folder
 /// beside the target, and commit() moves it into place. Without `force`, an existing target is
 /// refused before anything is written; with it, the old folder is replaced only at commit().
-/// A staging folder that is never committed is removed by the destructor.
+/// A staging folder that is never committed is removed by the destructor, and with it the folders
+/// the constructor created to hold the target (results/ of a first run), if they are empty.
 ///
 /// One run at a time writes a target: the constructor takes an exclusive lock on the hidden file
 /// `.NAME.lock` beside it (refused with OutputError while another run holds it) and keeps it until
@@ -49,8 +50,10 @@ class ResultsFolder {
 
  private:
   void release_lock();
+  void remove_created();
 
   std::filesystem::path target_, staging_;
+  std::filesystem::path created_;  ///< the outermost folder the constructor created for the target, if any
   bool committed_ = false;
   std::filesystem::path lock_path_;  ///< .NAME.lock beside the target, removed on release
   int lock_fd_ = -1;                 ///< descriptor holding the flock on it

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "tremor/model/limb_model.hpp"
+#include "tremor/response/grid_error.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -124,8 +125,13 @@ struct MagnitudePhase {
 };
 MagnitudePhase magnitude_phase(const FrequencySweep& sweep);
 
-/// lo, lo + step, ..., up to hi inclusive (with a tolerance of step/1000). Throws
-/// std::invalid_argument unless 0 <= lo <= hi and step > 0.
+/// lo, lo + step, ..., up to hi inclusive (with a tolerance of step/1000), counted in floating
+/// point before anything is sized. Throws GridError (a std::invalid_argument) unless
+/// 0 <= lo <= hi <= defaults::max_frequency_hz, step is positive and finite, the grid has at
+/// most defaults::max_grid_points points, a band wider than one point (hi > lo) has a step no
+/// wider than the band (else hi would be dropped silently), and every point is distinct in double
+/// precision (a step below the resolution of doubles near hi would repeat frequencies).
+/// So a grid it returns is never empty.
 std::vector<double> frequency_grid(double lo_hz, double hi_hz, double step_hz);
 
 }  // namespace tremor

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "tremor/model/limb_model.hpp"
+#include "tremor/response/grid_error.hpp"
 #include "tremor/response/state_space.hpp"
 
 #include <Eigen/Core>
@@ -38,12 +39,23 @@ struct ImpulseOptions {
   Submodel input = Submodel::full;
 };
 
+/// Refuses, with a GridError, a time record of `duration_s` sampled every `dt_s`: a step or a
+/// duration that is not positive and finite, a step longer than the duration (nothing between
+/// its ends to compute), or more than defaults::max_time_samples samples (duration / step + 1,
+/// counted in floating point before any integer is sized).
+void check_time_grid(double duration_s, double dt_s);
+
+/// The record length impulse_responses uses: options.duration_s, or when that is 0 the one
+/// chosen from the slowest decay rate of the model.
+double impulse_duration_s(const LimbModel& model, const ImpulseOptions& options);
+
 /// Responses of every DOF to a unit impulse in each input (a muscle's activity, or a DOF's torque).
 struct ImpulseResponses {
   Eigen::VectorXd time_s;                    ///< T samples from 0
   std::vector<Eigen::MatrixXd> displacement; ///< [input]: T x n (rad per a.u. s, or per N m s)
   Eigen::MatrixXd settling_time_s;           ///< n x inputs, 2% settling time of each pair
 };
+/// Throws GridError (check_time_grid) for a record it cannot sample.
 ImpulseResponses impulse_responses(const LimbModel& model, const ImpulseOptions& options = {});
 
 /// Slowest decay rate of the whole model (1/s): min over muscles of 1/max(t1, t2) and over the
