@@ -258,7 +258,7 @@ TEST_CASE("an intervention problem must state its objective: none is guessed", "
   auto r = test::run_cli("optimise \"" + dir + "/none.json\" --out \"" + dir + "/out\" --no-plots --quiet");
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("none.json") != std::string::npos);
-  CHECK(r.err.find("\"objective\"") != std::string::npos);
+  CHECK(r.err.find("/objective: expected an objective") != std::string::npos);
   problem = relocated("default");
   problem["objective"].erase("output");
   test::write_text(dir + "/no_output.json", problem.dump(1));
