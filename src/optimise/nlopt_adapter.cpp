@@ -204,15 +204,3 @@ OptimiserResult minimise_nlopt(const OptimisationProblem& p, const OptimiserSpec
 }
 
 }  // namespace tremor::optimise_detail
-
-namespace tremor {
-
-bool known_nlopt_algorithm(const std::string& name) { return static_cast<int>(nlopt_algorithm_from_string(name.c_str())) >= 0; }
-
-std::string nlopt_algorithm_list() {
-  std::string list;
-  for (const auto& a : offered_nlopt_algorithms()) list += (list.empty() ? "" : ", ") + a;
-  return list;
-}
-
-}  // namespace tremor
