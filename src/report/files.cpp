@@ -34,6 +34,13 @@ std::string unique_suffix() {
 int lock_exclusively(const fs::path& path) {
   for (int attempt = 0; attempt < 100; ++attempt) {
     const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0 && errno == ENOENT && attempt + 1 < 100) {
+      // A failed run removes the folders it made (results/ of a first run) as this one starts in
+      // them: make them again.
+      std::error_code ec;
+      fs::create_directories(path.parent_path().empty() ? fs::path(".") : path.parent_path(), ec);
+      continue;
+    }
     if (fd < 0) throw OutputError("cannot create the lock file " + path.string() + ": " + std::strerror(errno));
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
       const int error = errno;
