@@ -109,7 +109,8 @@ Command add_sweep(CLI::App& app) {
   sub->add_option("--scales", o->scales,
                   "Multiples of each DOF's own diagonal value (and of the reference mass) to add, replacing the\n"
                   "problem's sweep.scales; comma-separated, each positive (for example 0.25,1,4)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(positive_number("positive multiples of the own diagonal values (for example 0.25,1,4)"));
   sub->add_option("--band", o->band, "Frequencies LO:HI:STEP in Hz, replacing the problem's sweep.band_hz (for example 4:12:0.5)");
   sub->add_flag("--no-hand-mass", o->no_hand_mass, "Leave out the hand mass even when the model has a hand Jacobian");
   return {sub, [o]() {

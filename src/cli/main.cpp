@@ -105,7 +105,8 @@ int main(int argc, char** argv) {
                "suppression interventions. Exit codes: 0 success, 1 failed run or internal error, 2 bad input.",
                "tremor"};
   app.require_subcommand(1);
-  // A bad command line reads like every other refusal: "tremor: error: --dt: expected ..., found ...".
+  // A bad command line reads like every other refusal, on one line: "tremor: error: --dt: expected
+  // ..., found ...".
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     std::string what = e.what();
     if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {  // "The following arguments were not expected: ..."
@@ -113,7 +114,7 @@ int main(int argc, char** argv) {
       what = "expected only the options and arguments of the command (see --help), found " +
              (colon == std::string::npos ? what : what.substr(colon + 2));
     }
-    return "tremor: error: " + what + "\nRun with --help for more information.\n";
+    return "tremor: error: " + what + "\n";
   });
   app.set_version_flag("--version", std::string("tremor 0.1.0"));
   std::vector<Command> commands{add_response(app), add_modes(app), add_impulse(app), add_simulate(app), add_derive_jacobian(app),
