@@ -435,10 +435,21 @@ std::optional<SearchSpec> read_search_spec(const Node& root, const InterventionP
     // Count the work before any of it: a combinatorial explosion is refused with its size.
     const double count = placement_count(s);
     if (!(count <= defaults::max_placements)) {
-      const Node where = root.find("search") && root.at("search").has("max_devices") ? root.at("search").at("max_devices") : *cs;
+      // Name what makes it explode: one candidate's own places (toxin in too many muscles at once),
+      // else the number of devices combined, else the list.
+      std::optional<Node> where;
+      for (std::size_t i = 0; i < s.candidates.size() && !where; ++i) {
+        SearchSpec alone;
+        alone.candidates = {s.candidates[i]};
+        if (placement_count(alone) > defaults::max_placements) {
+          const Node c = cs->at(i);
+          where = c.has("max_muscles") ? c.at("max_muscles") : c;
+        }
+      }
+      if (!where) where = root.find("search") && root.at("search").has("max_devices") ? root.at("search").at("max_devices") : *cs;
       char found[96];
       std::snprintf(found, sizeof found, count < 1e15 ? "%.0f placements" : "%.3g placements", count);
-      where.fail("a search of at most " + std::to_string(static_cast<long>(defaults::max_placements)) +
+      where->fail("a search of at most " + std::to_string(static_cast<long>(defaults::max_placements)) +
                      " placements (fewer candidates, places, max_places or max_devices)",
                  found);
     }
@@ -482,7 +493,8 @@ InterventionProblem load_intervention_problem(const std::string& path) {
   // The question is the user's to ask: no default objective (where tremor is measured, and at
   // which frequencies, changes the answer).
   if (!root.has("objective"))
-    root.fail("an \"objective\" (its \"output\": where tremor is measured, and its \"frequency\": at which frequencies)", "none");
+    throw InputError(path, "/objective",
+                     "an objective (its \"output\": where tremor is measured, and its \"frequency\": at which frequencies)", "none");
   p.objective = read_objective(root.at("objective"), p.model);
   if (auto c = root.find("constraints")) p.constraints = read_constraints(*c);
   if (auto ivs = root.find("interventions"))
