@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
+  clang libclang-rt-dev  # the fuzz harnesses: Clang, libFuzzer and its sanitizer runtimes
   libeigen3-dev
   libnlopt-dev libnlopt-cxx-dev
   coinor-libipopt-dev

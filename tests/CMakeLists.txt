@@ -11,11 +11,15 @@ target_compile_definitions(tremor_tests PRIVATE
   TREMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TREMOR_CLI="$<TARGET_FILE:tremor>")
 add_dependencies(tremor_tests tremor)
+if(TREMOR_SANITIZE)
+  target_link_libraries(tremor_tests PRIVATE tremor_sanitizer_defaults)
+endif()
 catch_discover_tests(tremor_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # The response kernels are compiled for AVX-512, AVX2 and baseline x86-64 and the CPU's widest
 # runs; these run the response tests again on the narrower ones (a CPU without a set runs its
-# widest instead, so they pass there too, testing what that CPU has).
+# widest instead, so they pass there too, testing what that CPU has; so does the TREMOR_SANITIZE
+# build, which compiles the baseline kernels alone).
 foreach(isa avx2 baseline)
   add_test(NAME "response kernels with TREMOR_INSTRUCTION_SET=${isa}" COMMAND tremor_tests "[response]"
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

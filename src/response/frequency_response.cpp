@@ -539,14 +539,18 @@ struct KernelSet {
 };
 
 #if defined(__GNUC__) && defined(__x86_64__)
+#if TREMOR_WIDE_KERNELS
 [[TREMOR_AVX512]] Outcome evaluate_avx512(const KernelArguments& a, bool t) { return evaluate_response_with<Vector8>(a, t); }
 [[TREMOR_AVX2]] Outcome evaluate_avx2(const KernelArguments& a, bool t) { return evaluate_response_with<Vector4>(a, t); }
+#endif
 Outcome evaluate_sse2(const KernelArguments& a, bool t) { return evaluate_response_with<Vector2>(a, t); }
 
 KernelSet pick_kernels() {
   switch (widest_instruction_set()) {
+#if TREMOR_WIDE_KERNELS
     case InstructionSet::avx512: return {evaluate_avx512};
     case InstructionSet::avx2: return {evaluate_avx2};
+#endif
     default: return {evaluate_sse2};
   }
 }
@@ -868,16 +872,6 @@ MagnitudePhase magnitude_phase(const FrequencySweep& s) {
     const Eigen::MatrixXd& prev = out.phase_deg[f - 1];
     out.phase_deg[f] = wrapped + 360.0 * ((prev - wrapped) / 360.0).array().round().matrix();
   }
-  return out;
-}
-
-std::vector<double> frequency_grid(double lo, double hi, double step) {
-  if (!(std::isfinite(lo) && std::isfinite(hi) && lo >= 0 && hi >= lo))
-    throw std::invalid_argument("a frequency band needs 0 <= low <= high");
-  if (!(std::isfinite(step) && step > 0)) throw std::invalid_argument("a frequency step must be positive");
-  std::vector<double> out;
-  const auto count = static_cast<long>(std::floor((hi - lo) / step + 1e-3));
-  for (long i = 0; i <= count; ++i) out.push_back(lo + static_cast<double>(i) * step);
   return out;
 }
 

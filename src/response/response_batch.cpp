@@ -257,14 +257,18 @@ struct BatchKernel {
 };
 
 #if defined(__GNUC__) && defined(__x86_64__)
+#if TREMOR_WIDE_KERNELS
 [[TREMOR_AVX512]] unsigned batch_avx512(const BatchArguments& a) { return batch_any<Vector8>(a); }
 [[TREMOR_AVX2]] unsigned batch_avx2(const BatchArguments& a) { return batch_any<Vector4>(a); }
+#endif
 unsigned batch_sse2(const BatchArguments& a) { return batch_any<Vector2>(a); }
 
 BatchKernel pick_batch_kernel() {
   switch (widest_instruction_set()) {
+#if TREMOR_WIDE_KERNELS
     case InstructionSet::avx512: return {batch_avx512, 8};
     case InstructionSet::avx2: return {batch_avx2, 4};
+#endif
     default: return {batch_sse2, 2};
   }
 }

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The whole CTest suite again, built with GCC under AddressSanitizer (with LeakSanitizer) and
+# UndefinedBehaviorSanitizer: configures build-asan/ with TREMOR_SANITIZE (-O1, assertions on,
+# baseline SIMD kernels only, no benchmarks) and runs CTest with 2 jobs. scripts/test.sh runs it
+# after the Release suite. A sanitizer report fails the test that triggered it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DTREMOR_SANITIZE=ON >/dev/null
+cmake --build build-asan -j2
+cd build-asan
+ctest -j2 --output-on-failure
