@@ -27,9 +27,11 @@ endif()
 set(TREMOR_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 if(TREMOR_SANITIZE)
   # -O1 after the build type's flags wins; assertions (Eigen's index checks) stay on unless
-  # NDEBUG comes from the build type. Only the baseline response kernel is compiled
-  # (src/response/simd.hpp): the AVX-512 and AVX2 copies took minutes per file here.
-  add_compile_options(${TREMOR_SANITIZER_FLAGS} -O1 -g)
+  # NDEBUG comes from the build type. -g1 (line tables) is all the reports' stack traces need and
+  # compiles faster than -g. Only the baseline response kernel is compiled
+  # (src/response/simd.hpp): the AVX-512 and AVX2 copies took minutes per file here. The tests'
+  # own code is compiled at -O0 (tests/CMakeLists.txt).
+  add_compile_options(${TREMOR_SANITIZER_FLAGS} -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(TREMOR_BASELINE_KERNELS_ONLY)
   set(TREMOR_BUILD_BENCHMARKS OFF CACHE BOOL "" FORCE)
@@ -39,7 +41,8 @@ if(TREMOR_FUZZ)
     message(FATAL_ERROR "TREMOR_FUZZ needs Clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   # Everything is instrumented for coverage; the harnesses link libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link ${TREMOR_SANITIZER_FLAGS} -O1 -g)
+  add_compile_options(-fsanitize=fuzzer-no-link ${TREMOR_SANITIZER_FLAGS} -O1 -g
+                      -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage-ignore.txt)
   add_link_options(-fsanitize=address,undefined)
   set(TREMOR_BUILD_TESTS OFF CACHE BOOL "" FORCE)
   set(TREMOR_BUILD_BENCHMARKS OFF CACHE BOOL "" FORCE)
@@ -103,8 +106,11 @@ function(tremor_layer layer)
     target_compile_options(tremor_${layer} PUBLIC -march=native)
   endif()
   if(TREMOR_SANITIZE)
-    # A program linking a sanitized layer needs the sanitizer runtimes; this reaches the installed
-    # package's consumers too.
+    # Code using a sanitized layer must be compiled and linked with the sanitizers too: Eigen
+    # allocates differently under AddressSanitizer (it does not count on malloc's alignment), so
+    # a matrix made in the library and freed by unsanitized code is a bad free. This reaches the
+    # installed package's consumers.
+    target_compile_options(tremor_${layer} INTERFACE -fsanitize=address,undefined)
     target_link_options(tremor_${layer} INTERFACE -fsanitize=address,undefined)
   endif()
   set_property(GLOBAL APPEND PROPERTY TREMOR_LAYERS tremor_${layer})

@@ -13,6 +13,9 @@ target_compile_definitions(tremor_tests PRIVATE
 add_dependencies(tremor_tests tremor)
 if(TREMOR_SANITIZE)
   target_link_libraries(tremor_tests PRIVATE tremor_sanitizer_defaults)
+  # The tests' own code, still sanitized, at -O0: the time is spent in the libraries and the
+  # command (at -O1), and Catch2's expanded assertions compile about 2.5 times faster unoptimised.
+  target_compile_options(tremor_tests PRIVATE -O0)
 endif()
 catch_discover_tests(tremor_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
