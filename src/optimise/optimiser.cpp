@@ -36,10 +36,6 @@ bool usable(OptimiserStatus s) {
          s == OptimiserStatus::roundoff_limited;
 }
 
-std::vector<std::string> offered_nlopt_algorithms() {
-  return {"LN_BOBYQA", "LN_COBYLA", "LD_MMA", "LD_SLSQP", "LD_LBFGS", "GN_DIRECT_L", "GN_CRS2_LM", "G_MLSL_LDS"};
-}
-
 namespace {
 
 OptimiserResult minimise_with_library(const OptimisationProblem& problem, const OptimiserSpec& spec) {

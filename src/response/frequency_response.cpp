@@ -540,14 +540,18 @@ struct KernelSet {
 };
 
 #if defined(__GNUC__) && defined(__x86_64__)
+#if TREMOR_WIDE_KERNELS
 [[TREMOR_AVX512]] Outcome evaluate_avx512(const KernelArguments& a, bool t) { return evaluate_response_with<Vector8>(a, t); }
 [[TREMOR_AVX2]] Outcome evaluate_avx2(const KernelArguments& a, bool t) { return evaluate_response_with<Vector4>(a, t); }
+#endif
 Outcome evaluate_sse2(const KernelArguments& a, bool t) { return evaluate_response_with<Vector2>(a, t); }
 
 KernelSet pick_kernels() {
   switch (widest_instruction_set()) {
+#if TREMOR_WIDE_KERNELS
     case InstructionSet::avx512: return {evaluate_avx512};
     case InstructionSet::avx2: return {evaluate_avx2};
+#endif
     default: return {evaluate_sse2};
   }
 }
@@ -868,27 +872,6 @@ MagnitudePhase magnitude_phase(const FrequencySweep& s) {
     // Unwrap: choose the 360-degree multiple closest to the previous frequency's phase.
     const Eigen::MatrixXd& prev = out.phase_deg[f - 1];
     out.phase_deg[f] = wrapped + 360.0 * ((prev - wrapped) / 360.0).array().round().matrix();
-  }
-  return out;
-}
-
-std::vector<double> frequency_grid(double lo, double hi, double step) {
-  if (!(std::isfinite(lo) && std::isfinite(hi) && lo >= 0 && hi >= lo))
-    throw GridError("a band with 0 <= low <= high (Hz)", "low " + grid_number(lo) + ", high " + grid_number(hi));
-  if (!(std::isfinite(step) && step > 0)) throw GridError("a positive step (Hz)", "a step of " + grid_number(step));
-  const double points = defaults::grid_point_count(lo, hi, step);
-  if (!(points <= defaults::max_grid_points)) throw GridError(defaults::grid_limit_text(), defaults::grid_size_text(points));
-  if (hi > defaults::max_frequency_hz) throw GridError("a high end of at most " + defaults::max_frequency_text(), grid_number(hi) + " Hz");
-  if (hi > lo && points < 2)
-    throw GridError("a step of at most the band's width (" + grid_number(hi - lo) + " Hz)", "a step of " + grid_number(step) + " Hz");
-  std::vector<double> out;
-  out.reserve(static_cast<std::size_t>(points));
-  for (long i = 0; i < static_cast<long>(points); ++i) {
-    const double f = lo + static_cast<double>(i) * step;
-    if (!out.empty() && !(f > out.back()))
-      throw GridError("a step that doubles resolve near " + grid_number(hi) + " Hz (distinct frequencies)",
-                      "a step of " + grid_number(step) + " Hz, which repeats " + grid_number(f) + " Hz");
-    out.push_back(f);
   }
   return out;
 }

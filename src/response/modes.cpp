@@ -13,28 +13,6 @@
 
 namespace tremor {
 
-ImpedanceModes impedance_modes(const LimbModel& model) {
-  const ModalForm mf = modal_form(model);
-  std::vector<Complex> kept;
-  for (Eigen::Index r = 0; r < mf.poles.size(); ++r) {
-    const Complex p = mf.poles(r);
-    if (p.imag() > 0 || std::abs(p.imag()) <= 1e-12 * std::abs(p)) kept.push_back(Complex(p.real(), std::max(p.imag(), 0.0)));
-  }
-  std::sort(kept.begin(), kept.end(), [](const Complex& a, const Complex& b) { return std::abs(a) < std::abs(b); });
-  ImpedanceModes out;
-  const auto n = static_cast<Eigen::Index>(kept.size());
-  out.poles.resize(n);
-  out.natural_frequencies_hz.resize(n);
-  out.damping_ratios.resize(n);
-  for (Eigen::Index r = 0; r < n; ++r) {
-    const Complex p = kept[static_cast<std::size_t>(r)];
-    out.poles(r) = p;
-    out.natural_frequencies_hz(r) = std::abs(p) / two_pi;
-    out.damping_ratios(r) = -p.real() / std::abs(p);
-  }
-  return out;
-}
-
 namespace {
 
 // Magnitude of one entry of a submodel's matrix at f (Hz), from the workspace bound to the model.

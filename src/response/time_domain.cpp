@@ -49,30 +49,6 @@ double settling_time(const Eigen::VectorXd& t, const Eigen::VectorXd& y, double 
   return t(last) + (e0 - band) / (e0 - e1) * (t(last + 1) - t(last));
 }
 
-double slowest_decay_rate(const LimbModel& model) {
-  double sigma = std::numeric_limits<double>::infinity();
-  for (const Muscle& mu : model.muscles) sigma = std::min(sigma, 1.0 / std::max(mu.t1_s, mu.t2_s));
-  const ImpedanceModes modes = impedance_modes(model);
-  for (Eigen::Index r = 0; r < modes.poles.size(); ++r) sigma = std::min(sigma, -modes.poles(r).real());
-  return sigma;
-}
-
-void check_time_grid(double duration_s, double dt_s) {
-  if (!(std::isfinite(dt_s) && dt_s > 0)) throw GridError("a positive time step (s)", grid_number(dt_s));
-  if (!(std::isfinite(duration_s) && duration_s > 0)) throw GridError("a positive duration (s)", grid_number(duration_s));
-  if (dt_s > duration_s)
-    throw GridError("a time step of at most the duration (" + grid_number(duration_s) + " s)", grid_number(dt_s));
-  const double samples = std::ceil(duration_s / dt_s) + 1.0;  // at least what simulate and impulse_responses size
-  if (!(samples <= defaults::max_time_samples))
-    throw GridError("at most " + std::to_string(static_cast<long long>(defaults::max_time_samples)) + " time samples",
-                    defaults::count_text(samples) + " samples (" + grid_number(duration_s) + " s every " +
-                        grid_number(dt_s) + " s)");
-}
-
-double impulse_duration_s(const LimbModel& model, const ImpulseOptions& opt) {
-  return opt.duration_s > 0 ? opt.duration_s : 2.0 * std::log(1000.0) / slowest_decay_rate(model);
-}
-
 ImpulseResponses impulse_responses(const LimbModel& model, const ImpulseOptions& opt) {
   const double duration = impulse_duration_s(model, opt);
   check_time_grid(duration, opt.dt_s);
