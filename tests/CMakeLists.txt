@@ -48,6 +48,11 @@ if(NOT TREMOR_PYTHON3)
   set(TREMOR_PYTHON3 ${Python3_EXECUTABLE})
 endif()
 set(TREMOR_CATALOGUE ${CMAKE_CURRENT_SOURCE_DIR}/catalogue/cases.json)
+# Under the sanitizers the address-space bounds cannot apply (see run_case.py's SANITIZED).
+set(catalogue_sanitized "")
+if(TREMOR_SANITIZE)
+  set(catalogue_sanitized --sanitized)
+endif()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TREMOR_CATALOGUE})
 file(READ ${TREMOR_CATALOGUE} catalogue_json)
 string(JSON catalogue_count LENGTH "${catalogue_json}" cases)
@@ -59,7 +64,7 @@ foreach(i RANGE ${catalogue_last})
   set(test_name "catalogue: ${case_class}: ${case_name}")
   add_test(NAME "${test_name}"
            COMMAND ${TREMOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/catalogue/run_case.py --tremor $<TARGET_FILE:tremor>
-                   --source ${PROJECT_SOURCE_DIR} --work ${PROJECT_BINARY_DIR}/catalogue ${case_name})
+                   --source ${PROJECT_SOURCE_DIR} --work ${PROJECT_BINARY_DIR}/catalogue ${catalogue_sanitized} ${case_name})
   set_tests_properties("${test_name}" PROPERTIES LABELS catalogue TIMEOUT 120 SKIP_RETURN_CODE 77)
   if(no_pending STREQUAL "NOTFOUND")  # the case has "pending"
     set_tests_properties("${test_name}" PROPERTIES DISABLED TRUE)

@@ -170,11 +170,17 @@ def snapshot(work):
     return out
 
 
+# Set by --sanitized: the binary runs under AddressSanitizer, which reserves terabytes of address
+# space for its shadow memory (so no RLIMIT_AS can hold it) and runs several times slower. The
+# memory bounds are then the Release run's to check, and the time bounds are ten times longer.
+SANITIZED = False
+
+
 def limits(case):
     """The child's limits: its address space (an input that could explode), the size of any file it
     writes (a full disk: a write past it fails with EFBIG instead of raising SIGXFSZ), no core."""
     def apply():
-        if case.get("max_memory_mb"):
+        if case.get("max_memory_mb") and not SANITIZED:
             b = int(case["max_memory_mb"]) * 1024 * 1024
             resource.setrlimit(resource.RLIMIT_AS, (b, b))
         if case.get("max_file_bytes"):
@@ -243,6 +249,8 @@ def check_no_output(case, before, after):
 
 def check_bounds(case, seconds):
     bound = case.get("max_seconds")
+    if bound is not None and SANITIZED:
+        bound = 10 * bound
     if bound is not None and seconds > bound:
         raise Failure("took %.2f s, more than the bound of %s s" % (seconds, bound))
 
@@ -307,8 +315,11 @@ def main():
     parser.add_argument("--work")
     parser.add_argument("--catalogue", default=os.path.join(HERE, "cases.json"))
     parser.add_argument("--list", action="store_true")
+    parser.add_argument("--sanitized", action="store_true", help="the binary is built with the sanitizers (see SANITIZED)")
     parser.add_argument("case", nargs="?")
     args = parser.parse_args()
+    global SANITIZED
+    SANITIZED = args.sanitized
     catalogue = load_catalogue(args.catalogue)
     if args.list:
         for c in catalogue["cases"]:
