@@ -314,16 +314,20 @@ TEST_CASE("the ranking does not depend on the thread count and is reproducible",
 }
 
 TEST_CASE("Ipopt on many placements at once: 2 and 4 threads, repeated, give the 1-thread ranking", "[search][ipopt][threads]") {
-  // The default problem's 21 placements, every one solved by Ipopt. Before the solves were
-  // serialised, two threads running Ipopt's sequential MUMPS at once crashed or aborted within a
-  // few placements.
+  // The default problem's orthosis and utensil placements (8, three starts each), every one solved
+  // by Ipopt. Before the solves were serialised, two threads running Ipopt's sequential MUMPS at
+  // once crashed or aborted within a few placements. (Without the toxin's 120 placements the test
+  // also stays short under the sanitizers.)
   const InterventionProblem p = load_intervention_problem(test::source_path("problems/default.json"));
   SearchInputs in = search_inputs(p);
+  in.search.candidates.erase(std::remove_if(in.search.candidates.begin(), in.search.candidates.end(),
+                                            [](const Candidate& c) { return c.kind == InterventionKind::muscle_gain; }),
+                             in.search.candidates.end());
   in.search.optimiser.library = "ipopt";
   in.search.optimiser.max_evaluations = 100;
   in.search.threads = 1;
   const SearchResult one = search_placements(in);
-  REQUIRE(one.placements.size() > 4);
+  REQUIRE(one.placements.size() == 8);
   for (int threads : {2, 4})
     for (int repeat = 0; repeat < 2; ++repeat) {
       in.search.threads = threads;
