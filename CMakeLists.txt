@@ -28,12 +28,11 @@ set(TREMOR_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=un
 if(TREMOR_SANITIZE)
   # -O1 after the build type's flags wins; assertions (Eigen's index checks) stay on unless
   # NDEBUG comes from the build type. -g1 (line tables) is all the reports' stack traces need and
-  # compiles faster than -g. Only the baseline response kernel is compiled
-  # (src/response/simd.hpp): the AVX-512 and AVX2 copies took minutes per file here. The tests'
-  # own code is compiled at -O0 (tests/CMakeLists.txt).
+  # compiles faster than -g. The AVX-512 and AVX2 copies of the response kernels are compiled
+  # without instrumentation (below, after the response layer): under the sanitizers they took
+  # minutes per file here. The tests' own code is compiled at -O0 (tests/CMakeLists.txt).
   add_compile_options(${TREMOR_SANITIZER_FLAGS} -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
-  add_compile_definitions(TREMOR_BASELINE_KERNELS_ONLY)
   set(TREMOR_BUILD_BENCHMARKS OFF CACHE BOOL "" FORCE)
 endif()
 if(TREMOR_FUZZ)
@@ -119,6 +118,13 @@ endfunction()
 include(GNUInstallDirs)
 tremor_layer(model PUBLIC_DEPS Eigen3::Eigen LOADER_SOURCES limb_model.cpp)
 tremor_layer(response PUBLIC_DEPS tremor::model LOADER_SOURCES frequency_grid.cpp input_signals.cpp decay.cpp state_space.cpp)
+if(TREMOR_SANITIZE)
+  # The wide kernels work on the arrays their instrumented callers lay out and read back, and
+  # allocate nothing; Eigen's allocation is kept as in the instrumented files (which see
+  # __SANITIZE_ADDRESS__ and so do not count on malloc's alignment), so that the two agree.
+  set_source_files_properties(src/response/response_kernel_wide.cpp src/response/batch_kernel_wide.cpp PROPERTIES
+                              COMPILE_OPTIONS "-fno-sanitize=all;-DEIGEN_MALLOC_ALREADY_ALIGNED=0")
+endif()
 tremor_layer(interventions PUBLIC_DEPS tremor::response LOADER_SOURCES intervention.cpp)
 tremor_layer(objectives PUBLIC_DEPS tremor::interventions LOADER_SOURCES objective_spec.cpp)
 tremor_layer(optimise PUBLIC_DEPS tremor::objectives PRIVATE_DEPS NLopt::nlopt PkgConfig::IPOPT Threads::Threads

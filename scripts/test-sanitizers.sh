@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The whole CTest suite again, built with GCC under AddressSanitizer (with LeakSanitizer) and
-# UndefinedBehaviorSanitizer: configures build-asan/ with TREMOR_SANITIZE (-O1, assertions on,
-# baseline SIMD kernels only, no benchmarks) and runs CTest with 2 jobs. scripts/test.sh runs it
-# after the Release suite. A sanitizer report fails the test that triggered it.
+# The whole CTest suite, built with GCC under AddressSanitizer (with LeakSanitizer) and
+# UndefinedBehaviorSanitizer: configures build-asan/ with TREMOR_SANITIZE (-O1, assertions on, no
+# benchmarks; the AVX2 and AVX-512 kernel copies uninstrumented) and runs CTest with 2 jobs.
+# scripts/test.sh (the README's test command) runs it. A sanitizer report fails the test that
+# triggered it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh

@@ -11,18 +11,21 @@ target_compile_definitions(tremor_tests PRIVATE
   TREMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TREMOR_CLI="$<TARGET_FILE:tremor>")
 add_dependencies(tremor_tests tremor)
+# The tests' own code is compiled at -O0, in batches of 8 files (a unity build): the time of a run
+# is spent in the libraries and the command, which keep their build's optimisation, while Catch2's
+# expanded assertions compile about 2.5 times faster unoptimised, and the batches parse Catch2,
+# Eigen and the project's headers once per 8 files. (Measured on 2 cores: the tests' compile time
+# falls from 282 s to about 150 s of CPU in the Release build; a run takes 39 s instead of 31 s.)
+set_target_properties(tremor_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+target_compile_options(tremor_tests PRIVATE -O0)
 if(TREMOR_SANITIZE)
   target_link_libraries(tremor_tests PRIVATE tremor_sanitizer_defaults)
-  # The tests' own code, still sanitized, at -O0: the time is spent in the libraries and the
-  # command (at -O1), and Catch2's expanded assertions compile about 2.5 times faster unoptimised.
-  target_compile_options(tremor_tests PRIVATE -O0)
 endif()
 catch_discover_tests(tremor_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # The response kernels are compiled for AVX-512, AVX2 and baseline x86-64 and the CPU's widest
 # runs; these run the response tests again on the narrower ones (a CPU without a set runs its
-# widest instead, so they pass there too, testing what that CPU has; so does the TREMOR_SANITIZE
-# build, which compiles the baseline kernels alone).
+# widest instead, so they pass there too, testing what that CPU has).
 foreach(isa avx2 baseline)
   add_test(NAME "response kernels with TREMOR_INSTRUCTION_SET=${isa}" COMMAND tremor_tests "[response]"
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

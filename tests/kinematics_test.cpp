@@ -159,36 +159,36 @@ TEST_CASE("attachment-point Jacobians: the hand's end is the hand Jacobian, prox
   const LimbModel p1 = load_model(test::source_path("problems/models/average_posture_1.json"));
   const Eigen::Matrix3Xd axes = axes_of(p1);
   // At the end of the hand segment: the hand Jacobian itself, to rounding.
-  const Eigen::MatrixXd at_hand = attachment_jacobian(axes, {Segment::hand, averaged_lengths.wrist_to_hand_m, {}}, averaged_lengths);
+  const Eigen::MatrixXd at_hand = attachment_jacobian(axes, {Segment::hand, averaged_lengths.wrist_to_hand_m}, averaged_lengths);
   CHECK((at_hand - *p1.hand_jacobian).cwiseAbs().maxCoeff() < 1e-12);
   // Half-way along the forearm (x forward, the elbow at (0, -0.2697, 0)): the wrist's joints do
   // not move it, FPS turns it about its own axis (no linear velocity), and EFE (axis +z) moves it
   // up by the lever: +z x (s, 0, 0) = (0, s, 0).
   const double s = 0.5 * averaged_lengths.forearm_m;
-  const Eigen::MatrixXd mid = attachment_jacobian(axes, {Segment::forearm, s, {}}, averaged_lengths);
+  const Eigen::MatrixXd mid = attachment_jacobian(axes, {Segment::forearm, s}, averaged_lengths);
   CHECK(mid.rightCols(2).norm() == 0.0);
   CHECK(mid.block<3, 1>(0, 4).norm() < 1e-12);
   CHECK((mid.block<3, 1>(0, 3) - Eigen::Vector3d(0, s, 0)).norm() < 1e-12);
   CHECK((mid.bottomRows(3).leftCols(5) - axes.leftCols(5)).norm() == 0.0);
   // A point on the upper arm moves only with the shoulder; at the shoulder centre, not at all.
-  const Eigen::MatrixXd upper = attachment_jacobian(axes, {Segment::upper_arm, 0.1, {}}, averaged_lengths);
+  const Eigen::MatrixXd upper = attachment_jacobian(axes, {Segment::upper_arm, 0.1}, averaged_lengths);
   CHECK(upper.rightCols(4).norm() == 0.0);
-  CHECK(attachment_jacobian(axes, {Segment::upper_arm, 0.0, {}}, averaged_lengths).topRows(3).norm() < 1e-15);
+  CHECK(attachment_jacobian(axes, {Segment::upper_arm, 0.0}, averaged_lengths).topRows(3).norm() < 1e-15);
   // An offset off the forearm's axis makes pronation move the point: +(-x) x offset.
   const Eigen::Vector3d offset(0, 0, 0.03);
   const Eigen::MatrixXd off = attachment_jacobian(axes, {Segment::forearm, s, offset}, averaged_lengths);
   CHECK((off.block<3, 1>(0, 4) - axes.col(4).cross(offset)).norm() < 1e-12);
   // The velocity field of a rigid body: for every joint that carries the segment,
   // J_v(p2) - J_v(p1) = axis x (p2 - p1) for two points of it.
-  const Eigen::MatrixXd a = attachment_jacobian(axes, {Segment::forearm, 0.05, {}}, averaged_lengths);
-  const Eigen::MatrixXd b = attachment_jacobian(axes, {Segment::forearm, 0.2, {}}, averaged_lengths);
+  const Eigen::MatrixXd a = attachment_jacobian(axes, {Segment::forearm, 0.05}, averaged_lengths);
+  const Eigen::MatrixXd b = attachment_jacobian(axes, {Segment::forearm, 0.2}, averaged_lengths);
   const Eigen::Vector3d dp = 0.15 * upper_limb_chain(axes, averaged_lengths).forearm_dir;
   for (Eigen::Index i = 0; i < 5; ++i)
     CHECK((b.block<3, 1>(0, i) - a.block<3, 1>(0, i) - axes.col(i).cross(dp)).norm() < 1e-12);
   // Refused: beyond the segment, negative, non-finite.
-  CHECK_THROWS_WITH(attachment_jacobian(axes, {Segment::forearm, 0.3, {}}, averaged_lengths), Catch::Contains("expected a distance from 0 to"));
-  CHECK_THROWS(attachment_jacobian(axes, {Segment::hand, -0.01, {}}, averaged_lengths));
-  CHECK_THROWS(attachment_jacobian(axes, {Segment::hand, std::nan(""), {}}, averaged_lengths));
+  CHECK_THROWS_WITH(attachment_jacobian(axes, {Segment::forearm, 0.3}, averaged_lengths), Catch::Contains("expected a distance from 0 to"));
+  CHECK_THROWS(attachment_jacobian(axes, {Segment::hand, -0.01}, averaged_lengths));
+  CHECK_THROWS(attachment_jacobian(axes, {Segment::hand, std::nan("")}, averaged_lengths));
   CHECK(parse_segment("forearm") == Segment::forearm);
   CHECK_THROWS(parse_segment("thigh"));
 }

@@ -20,7 +20,7 @@ using namespace tremor;
 
 namespace {
 
-LimbModel default_model() { return load_model(test::source_path("problems/models/corie2019_default.json")); }
+LimbModel published_default_model() { return load_model(test::source_path("problems/models/corie2019_default.json")); }
 
 }  // namespace
 
@@ -77,7 +77,7 @@ TEST_CASE("the averaged postures carry posture and hand Jacobian; the default is
     REQUIRE(m.hand_jacobian.has_value());
     CHECK(m.hand_jacobian->cwiseAbs().maxCoeff() > 0.1);
   }
-  const LimbModel d = default_model();
+  const LimbModel d = published_default_model();
   REQUIRE(d.posture_rad.size() == 7);
   const double half_pi = 1.5707963267948966;
   CHECK(d.posture_rad(d.dof_index("EFE")) == Approx(half_pi).epsilon(1e-15));
@@ -107,7 +107,7 @@ TEST_CASE("reciprocity: the impedance block G3 is symmetric on every shipped mod
 }
 
 TEST_CASE("default posture: the SFE row of M is near zero and SFE moves only by coupling", "[shipped][response]") {
-  const LimbModel m = default_model();
+  const LimbModel m = published_default_model();
   const Eigen::Index sfe = m.dof_index("SFE");
   const double sfe_arm = m.moment_arm_m.row(sfe).cwiseAbs().maxCoeff();
   double other_rows = 1e300;
@@ -151,7 +151,7 @@ TEST_CASE("default posture: the SFE row of M is near zero and SFE moves only by 
 }
 
 TEST_CASE("default model: resonance peaks below 4 Hz, natural frequencies below 12 Hz", "[shipped][modes]") {
-  const LimbModel m = default_model();
+  const LimbModel m = published_default_model();
   const Eigen::MatrixXd res = resonance_frequencies(m);
   INFO("resonance (Hz)\n" << res);
   // Every pair peaks below the 4-12 Hz tremor band (the paper's finding); the highest is
@@ -191,7 +191,7 @@ TEST_CASE("default model, uniform input: tremor grows proximal to distal and lan
   // Principle 4 of the paper: with equal activity in every muscle, the per-DOF sums of |G_ik| at
   // 8 Hz increase from SFE to WRUD, and every muscle's largest tremor is in FPS, WFE or WRUD
   // throughout 4-12 Hz.
-  const LimbModel m = default_model();
+  const LimbModel m = published_default_model();
   const Eigen::MatrixXd g8 = transfer_matrix(m, 8.0).cwiseAbs();
   const Eigen::VectorXd rows = g8.rowwise().sum();
   INFO("row sums of |G| at 8 Hz (rad/a.u.) " << rows.transpose());
@@ -212,7 +212,7 @@ TEST_CASE("default model, uniform input: tremor grows proximal to distal and lan
 }
 
 TEST_CASE("default model: impulse settling times shrink proximal to distal", "[shipped][time]") {
-  const LimbModel m = default_model();
+  const LimbModel m = published_default_model();
   const ImpulseResponses ir = impulse_responses(m);
   REQUIRE(ir.settling_time_s.allFinite());
   const Eigen::VectorXd mean = ir.settling_time_s.rowwise().mean();

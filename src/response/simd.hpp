@@ -124,21 +124,11 @@ enum class InstructionSet { baseline, avx2, avx512 };
 #define TREMOR_AVX512 gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")
 #define TREMOR_AVX2 gnu::target("avx2,fma")
 
-// TREMOR_BASELINE_KERNELS_ONLY (set by the CMake option TREMOR_SANITIZE) compiles the baseline
-// kernel alone: the AVX-512 and AVX2 copies are most of the kernel files' compile time, and far
-// more of it under the sanitizers. widest_instruction_set() then answers baseline.
-#if defined(TREMOR_BASELINE_KERNELS_ONLY)
-#define TREMOR_WIDE_KERNELS 0
-#else
-#define TREMOR_WIDE_KERNELS 1
-#endif
 
 /// The widest instruction set this CPU runs: AVX-512 (F, DQ, VL), AVX2 with FMA, or SSE2. The
 /// environment variable TREMOR_INSTRUCTION_SET (baseline, avx2 or avx512) lowers it, so that the
-/// tests can run the narrower kernels on a wider CPU; it never raises it past the CPU, nor past
-/// baseline when the wide kernels are not compiled.
+/// tests can run the narrower kernels on a wider CPU; it never raises it past the CPU.
 inline InstructionSet widest_instruction_set() {
-  if (!TREMOR_WIDE_KERNELS) return InstructionSet::baseline;
   __builtin_cpu_init();
   InstructionSet cpu = InstructionSet::baseline;
   if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
