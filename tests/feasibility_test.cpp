@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-json read_json(const std::string& path) {
+json read_json_file(const std::string& path) {
   REQUIRE(fs::exists(path));
   return json::parse(test::read_text(path));
 }
@@ -43,7 +43,7 @@ TEST_CASE("a search whose placements end beyond the tolerance ranks the feasible
                                "/out\" --no-plots");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const json j = read_json(dir + "/out/ranking.json");
+  const json j = read_json_file(dir + "/out/ranking.json");
   CHECK(j["constraints"]["tolerance"] == 1e-9);
   const json& ps = j["placements"];
   std::size_t ranked = 0, unranked = 0;
@@ -87,7 +87,7 @@ TEST_CASE("evaluate at the optimiser's own amounts is feasible, its binding cons
   const auto o = test::run_cli("optimise \"" + test::source_path("problems/toxin.json") + "\" --out \"" + dir + "/opt\" --no-plots --quiet");
   INFO(o.err);
   REQUIRE(o.exit_code == 0);
-  const json ranking = read_json(dir + "/opt/ranking.json");
+  const json ranking = read_json_file(dir + "/opt/ranking.json");
   const json& best = ranking["placements"][0];
   REQUIRE(best["label"] == ranking["best"]);
   // The problem again, with the best placement's amounts as fixed interventions.
@@ -104,7 +104,7 @@ TEST_CASE("evaluate at the optimiser's own amounts is feasible, its binding cons
   const auto e = test::run_cli("evaluate \"" + path + "\" --out \"" + dir + "/eval\" --no-plots --quiet");
   INFO(e.err);
   REQUIRE(e.exit_code == 0);
-  const json ev = read_json(dir + "/eval/evaluation.json");
+  const json ev = read_json_file(dir + "/eval/evaluation.json");
   const json& all = ev["designs"][0];
   CHECK(all["feasible"] == true);
   bool active = false;
@@ -193,7 +193,7 @@ TEST_CASE("a fixed amount (lower = upper) is evaluated, not optimised, and gives
   const auto r = test::run_cli("optimise \"" + dir + "/fixed.json\" --out \"" + dir + "/out\" --no-plots --quiet");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const json j = read_json(dir + "/out/ranking.json");
+  const json j = read_json_file(dir + "/out/ranking.json");
   const json& p = j["placements"][0];
   CHECK(p["objective"].is_number());
   CHECK(p["reduction_percent"].is_number());
