@@ -131,6 +131,7 @@ TEST_CASE("derive-jacobian refuses an axes source without a Jacobian or with oth
   const std::string dir = test::temp_dir("derive-jacobian-refusal");
   const std::string model = test::source_path("problems/models/corie2019_default.json");
   LimbModel source = load_model(test::source_path("problems/models/average_posture_1.json"));
+  source.segment_lengths.reset();  // what is refused here is the axes, before any lengths
   const std::string out = dir + "/out.json";
 
   LimbModel no_jacobian = source;

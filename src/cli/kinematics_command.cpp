@@ -45,7 +45,7 @@ Command add_derive_jacobian(CLI::App& app) {
       "derive-jacobian",
       "Derive the 6 x 7 hand Jacobian of a model from the kinematic chain: joint axes from the angular rows\n"
       "of another model's hand Jacobian in the same posture, joint positions from the segment lengths.\n"
-      "Writes a copy of the model with hand_jacobian and hand_jacobian_provenance set.");
+      "Writes a copy of the model with hand_jacobian, hand_jacobian_provenance and segment_lengths_m set.");
   sub->add_option("--model", o->model, "Limb-model JSON file that receives the Jacobian")->required();
   sub->add_option("--axes-from", o->axes_from, "Limb-model JSON file in the same posture whose hand Jacobian gives the axes")
       ->required();
@@ -91,6 +91,7 @@ Command add_derive_jacobian(CLI::App& app) {
                 "derive-jacobian --model " + o->model + " --axes-from " + o->axes_from + " --upper-arm " +
                 shortest(l.upper_arm_m) + " --forearm " + shortest(l.forearm_m) + " --hand " +
                 shortest(l.wrist_to_hand_m) + " --out " + o->out;
+            model.segment_lengths = l;  // the lengths that built the Jacobian, so that devices can be placed on it
             write_file_atomically(o->out, model_to_json(model));
             return 0;
           }};

@@ -99,8 +99,140 @@ std::vector<DesignVariable> read_kind_variables(const Node& node, InterventionKi
     case InterventionKind::muscle_gain:
       out.push_back(read_variable(node.at("reduction"), "reduction", "1", need_value));
       break;
+    case InterventionKind::attached_mass:
+      out.push_back(read_variable(node.at("mass_kg"), "mass", "kg", need_value));
+      break;
+    case InterventionKind::tuned_absorber:
+      out.push_back(read_variable(node.at("mass_kg"), "mass", "kg", need_value));
+      out.push_back(read_variable(node.at("tuning_hz"), "tuning_hz", "Hz", need_value));
+      if (!(out.back().lower > 0)) node.at("tuning_hz").fail("a tuning frequency whose lower bound is positive (Hz)", num(out.back().lower));
+      out.push_back(read_variable(node.at("damping_ratio"), "damping_ratio", "1", need_value));
+      break;
+    case InterventionKind::viscoelastic_link: {
+      // A link across a DOF acts on its angle; between two points on their distance.
+      const bool angular = node.find("dof").has_value();
+      for (const auto& [key, unit] : std::vector<std::pair<std::string, std::string>>{
+               {"stiffness", angular ? "N m/rad" : "N/m"}, {"damping", angular ? "N m s/rad" : "N s/m"}})
+        if (auto v = node.find(key)) out.push_back(read_variable(*v, key, unit, need_value));
+      if (out.empty()) node.fail("at least one of stiffness, damping", "none");
+      break;
+    }
   }
   return out;
+}
+
+// A point on a segment: {"segment", "distance_m", "offset_m"}, and for a translational absorber
+// its "direction" ("x", "y", "z", a unit 3-vector, or in a candidate "each": x, y and z as three
+// sites) and the "frame" of that direction ("world", the default, or "segment").
+std::vector<DeviceSite> read_point_sites(const Node& at, bool directed, bool allow_each) {
+  std::vector<std::string> keys{"segment", "distance_m", "offset_m"};
+  if (directed) keys.insert(keys.end(), {"direction", "frame"});
+  at.allow_only(keys);
+  DeviceSite site;
+  site.kind = SiteKind::point;
+  const Node seg = at.at("segment");
+  try {
+    site.point.segment = parse_segment(seg.string());
+  } catch (const std::invalid_argument&) {
+    seg.fail("one of upper_arm, forearm, hand");
+  }
+  site.point.distance_m = at.at("distance_m").non_negative_number();
+  if (auto o = at.find("offset_m")) site.point.offset_m = o->vector(3);
+  if (!directed) return {site};
+  if (auto f = at.find("frame")) {
+    const std::string frame = f->string();
+    if (frame != "world" && frame != "segment") f->fail("\"world\" or \"segment\"");
+    site.segment_frame = frame == "segment";
+  }
+  const Node d = at.at("direction");
+  std::vector<Eigen::Vector3d> directions;
+  if (d.json().is_string()) {
+    const std::string name = d.string();
+    if (name == "x") directions = {Eigen::Vector3d::UnitX()};
+    else if (name == "y") directions = {Eigen::Vector3d::UnitY()};
+    else if (name == "z") directions = {Eigen::Vector3d::UnitZ()};
+    else if (name == "each" && allow_each) directions = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+    else d.fail(allow_each ? "\"x\", \"y\", \"z\", \"each\" or a unit vector [x, y, z]" : "\"x\", \"y\", \"z\" or a unit vector [x, y, z]");
+  } else {
+    const Eigen::VectorXd u = d.vector(3);
+    if (!(std::abs(u.norm() - 1.0) <= 1e-6)) d.fail("a unit vector (length 1 within 1e-6)", "length " + num(u.norm()));
+    directions = {u.normalized()};
+  }
+  std::vector<DeviceSite> out;
+  for (const auto& u : directions) {
+    site.direction = u;
+    out.push_back(site);
+  }
+  return out;
+}
+
+// Where a device acts, from the keys of `node`: "at" (a point), "about" (a joint's axis), "dof"
+// (one DOF's coordinate), or "from" and "to" (a link's two points).
+std::vector<DeviceSite> read_sites(const Node& node, InterventionKind kind, bool allow_each) {
+  const bool at = node.find("at").has_value(), about = node.find("about").has_value(), dof = node.find("dof").has_value(),
+             span = node.find("from").has_value() || node.find("to").has_value();
+  const int given = int(at) + int(about) + int(dof) + int(span);
+  const char* expected = kind == InterventionKind::attached_mass    ? "\"at\": a point on a segment"
+                         : kind == InterventionKind::tuned_absorber ? "one of \"at\" (a point and a direction), \"about\" (a joint's axis) or \"dof\""
+                                                                    : "\"dof\" (across one joint) or \"from\" and \"to\" (two points)";
+  if (given != 1) node.fail(expected, given == 0 ? "none" : "more than one");
+  if (kind == InterventionKind::attached_mass && !at) node.fail(expected, "another kind of site");
+  if (kind == InterventionKind::tuned_absorber && span) node.fail(expected, "\"from\"/\"to\"");
+  if (kind == InterventionKind::viscoelastic_link && (at || about)) node.fail(expected, at ? "\"at\"" : "\"about\"");
+  if (at) return read_point_sites(node.at("at"), kind == InterventionKind::tuned_absorber, allow_each);
+  DeviceSite site;
+  if (about || dof) {
+    site.kind = about ? SiteKind::rotation : SiteKind::dof;
+    site.dof = node.at(about ? "about" : "dof").string();
+    return {site};
+  }
+  site.kind = SiteKind::span;
+  site.point = read_point_sites(node.at("from"), false, false).front().point;
+  site.second = read_point_sites(node.at("to"), false, false).front().point;
+  return {site};
+}
+
+// Every model of the problem (and its postures) must be able to place the device at `site`.
+void check_site(const Node& node, const DeviceSite& site, const InterventionProblem& p) {
+  auto check = [&](const LimbModel& model, const std::string& path) {
+    try {
+      (void)device_row(model, site, "the device at " + site.label());
+    } catch (const DesignError& e) {
+      node.fail("a site that the model " + path + " can place a device at", e.what());
+    }
+  };
+  check(p.model, p.model_path);
+  for (const auto& nm : p.postures) check(nm.model, nm.label);
+}
+
+// The keys a device kind's entry may hold besides its site.
+std::vector<std::string> device_keys(InterventionKind kind) {
+  switch (kind) {
+    case InterventionKind::attached_mass: return {"mass_kg", "radius_of_gyration_m", "inertia_per_kg_m2"};
+    case InterventionKind::tuned_absorber: return {"mass_kg", "tuning_hz", "damping_ratio", "radius_of_gyration_m"};
+    case InterventionKind::viscoelastic_link: return {"stiffness", "damping"};
+    default: return {};
+  }
+}
+
+// radius_of_gyration_m, or for an attached mass inertia_per_kg_m2 (a symmetric positive
+// semi-definite 3 x 3, m^2); a rotational absorber needs a positive radius.
+void read_rotational_inertia(const Node& node, InterventionKind kind, const std::vector<DeviceSite>& sites, double& radius,
+                             std::optional<Eigen::Matrix3d>& per_kg) {
+  if (auto r = node.find("radius_of_gyration_m")) radius = r->non_negative_number();
+  if (auto t = node.find("inertia_per_kg_m2")) {
+    if (node.find("radius_of_gyration_m")) t->fail("either radius_of_gyration_m or inertia_per_kg_m2, not both");
+    const Eigen::Matrix3d m = t->matrix(3, 3);
+    if (!((m - m.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, m.cwiseAbs().maxCoeff())))
+      t->fail("a symmetric 3 x 3 matrix (m^2)");
+    if (relative_min_eigenvalue(m) < -1e-12) t->fail("a positive semi-definite 3 x 3 matrix (m^2)");
+    per_kg = m;
+  }
+  if (kind == InterventionKind::tuned_absorber)
+    for (const auto& s : sites)
+      if (s.kind != SiteKind::point && !(radius > 0))
+        node.fail("a positive radius_of_gyration_m for a rotational absorber (its inertia is mass times its square)",
+                  node.find("radius_of_gyration_m") ? num(radius) : "none");
 }
 
 InterventionKind read_kind(const Node& node) {
@@ -108,7 +240,7 @@ InterventionKind read_kind(const Node& node) {
   try {
     return parse_intervention_kind(k.string());
   } catch (const std::invalid_argument&) {
-    k.fail("one of joint_impedance, point_mass, muscle_gain");
+    k.fail("one of joint_impedance, point_mass, muscle_gain, attached_mass, tuned_absorber, viscoelastic_link");
   }
 }
 
@@ -195,7 +327,7 @@ void read_objective_frequency(const Node& f, TremorObjectiveSpec& s) {
   try {
     s.aggregation = parse_frequency_aggregation(agg.string());
   } catch (const std::invalid_argument&) {
-    agg.fail("one of single, mean, weighted, max, smooth_max");
+    agg.fail("one of single, mean, weighted, max, smooth_max, band_power");
   }
   if (s.aggregation == FrequencyAggregation::single) {
     s.frequencies_hz = {read_frequency(f.at("frequency_hz"))};
@@ -207,7 +339,7 @@ void read_objective_frequency(const Node& f, TremorObjectiveSpec& s) {
     for (std::size_t i = 0; i < fs.size(); ++i) s.frequencies_hz.push_back(read_frequency(fs.at(i)));
     if (s.frequencies_hz.empty()) fs.fail("at least one frequency");
   }
-  if (s.aggregation == FrequencyAggregation::weighted) {
+  if (s.aggregation == FrequencyAggregation::weighted || (s.aggregation == FrequencyAggregation::band_power && f.find("weights"))) {
     const Node w = f.at("weights");
     if (w.size() != s.frequencies_hz.size()) w.fail("one weight per frequency (" + std::to_string(s.frequencies_hz.size()) + ")");
     for (std::size_t i = 0; i < w.size(); ++i) s.frequency_weights.push_back(w.at(i).non_negative_number());
@@ -247,7 +379,7 @@ TremorObjectiveSpec read_objective(const Node& node, const LimbModel& model) {
 }
 
 ConstraintSpec read_constraints(const Node& node) {
-  node.allow_only({"voluntary", "max_added_mass_kg", "max_weakness_N", "tolerance"});
+  node.allow_only({"voluntary", "max_added_mass_kg", "max_weakness_N", "max_stroke_mm", "max_stroke_deg", "tolerance"});
   ConstraintSpec c;
   if (auto t = node.find("tolerance")) c.tolerance = t->positive_number();
   if (auto v = node.find("voluntary")) {
@@ -262,6 +394,8 @@ ConstraintSpec read_constraints(const Node& node) {
   }
   if (auto m = node.find("max_added_mass_kg")) c.max_added_mass_kg = m->non_negative_number();
   if (auto w = node.find("max_weakness_N")) c.max_weakness_n = w->non_negative_number();
+  if (auto st = node.find("max_stroke_mm")) c.max_stroke_mm = st->non_negative_number();
+  if (auto st = node.find("max_stroke_deg")) c.max_stroke_deg = st->non_negative_number();
   return c;
 }
 
@@ -354,6 +488,19 @@ Intervention read_intervention(const Node& node, const InterventionProblem& p) {
       iv.where = node.at("muscle").string();
       check_place(node.at("muscle"), kind, iv.where, p.model);
       break;
+    case InterventionKind::attached_mass:
+    case InterventionKind::tuned_absorber:
+    case InterventionKind::viscoelastic_link: {
+      std::vector<std::string> keys{"kind", "label", "at", "about", "dof", "from", "to"};
+      for (const auto& k : device_keys(kind)) keys.push_back(k);
+      node.allow_only(keys);
+      const std::vector<DeviceSite> sites = read_sites(node, kind, false);
+      iv.site = sites.front();
+      iv.where = iv.site.label();
+      read_rotational_inertia(node, kind, sites, iv.radius_of_gyration_m, iv.inertia_per_kg_m2);
+      check_site(node, iv.site, p);
+      break;
+    }
   }
   iv.variables = read_kind_variables(node, kind, true);
   return iv;
@@ -392,6 +539,28 @@ Candidate read_candidate(const Node& node, const InterventionProblem& p, std::ma
         c.max_places = static_cast<int>(v);
       }
       break;
+    case InterventionKind::attached_mass:
+    case InterventionKind::tuned_absorber:
+    case InterventionKind::viscoelastic_link: {
+      std::vector<std::string> keys{"kind", "name", "sites"};
+      for (const auto& k : device_keys(c.kind)) keys.push_back(k);
+      node.allow_only(keys);
+      const Node list_node = node.at("sites");
+      if (list_node.size() == 0) list_node.fail("at least one site");
+      std::set<std::string> seen;
+      for (std::size_t i = 0; i < list_node.size(); ++i) {
+        const Node item = list_node.at(i);
+        item.allow_only({"at", "about", "dof", "from", "to"});
+        for (const DeviceSite& site : read_sites(item, c.kind, true)) {
+          if (!seen.insert(site.label()).second) item.fail("a site not listed before", "'" + site.label() + "' again");
+          check_site(item, site, p);
+          c.sites.push_back(site);
+          c.places.push_back(site.label());
+        }
+      }
+      read_rotational_inertia(node, c.kind, c.sites, c.radius_of_gyration_m, c.inertia_per_kg_m2);
+      break;
+    }
   }
   c.variables = read_kind_variables(node, c.kind, false);
   return c;

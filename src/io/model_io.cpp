@@ -20,7 +20,7 @@ LimbModel read_model(const Node& root) {
   root.expect_object();
   root.allow_only({"format", "name", "provenance", "dofs", "muscles", "t1_s", "t2_s", "moment_arm_m",
                    "inertia_kg_m2", "damping_N_m_s_per_rad", "stiffness_N_m_per_rad", "posture_rad",
-                   "hand_jacobian", "hand_jacobian_provenance", "notes"});
+                   "hand_jacobian", "hand_jacobian_provenance", "segment_lengths_m", "notes"});
   const Node format = root.at("format");
   if (format.string() != model_format) format.fail("\"" + std::string(model_format) + "\"");
   LimbModel model;
@@ -51,6 +51,15 @@ LimbModel read_model(const Node& root) {
   if (auto q = root.find("posture_rad")) model.posture_rad = q->vector(n);
   if (auto j = root.find("hand_jacobian")) model.hand_jacobian = j->matrix(6, n);
   if (auto jp = root.find("hand_jacobian_provenance")) model.hand_jacobian_provenance = jp->string();
+  if (auto sl = root.find("segment_lengths_m")) {
+    sl->expect_object();
+    sl->allow_only({"upper_arm", "forearm", "wrist_to_hand"});
+    UpperLimbLengths l;
+    l.upper_arm_m = sl->at("upper_arm").positive_number();
+    l.forearm_m = sl->at("forearm").positive_number();
+    l.wrist_to_hand_m = sl->at("wrist_to_hand").positive_number();
+    model.segment_lengths = l;
+  }
   return model;
 }
 
@@ -105,6 +114,10 @@ std::string model_to_json(const LimbModel& model) {
     j["hand_jacobian"] = matrix(*model.hand_jacobian);
     j["hand_jacobian_provenance"] = model.hand_jacobian_provenance;
   }
+  if (model.segment_lengths)
+    j["segment_lengths_m"] = {{"upper_arm", model.segment_lengths->upper_arm_m},
+                              {"forearm", model.segment_lengths->forearm_m},
+                              {"wrist_to_hand", model.segment_lengths->wrist_to_hand_m}};
   return j.dump(2) + "\n";
 }
 

@@ -96,6 +96,45 @@ double relative_min_eigenvalue(const Eigen::MatrixXd& symmetric) {
   return ev.minCoeff() / scale;
 }
 
+namespace {
+
+// How closely the segment lengths must rebuild the stored hand Jacobian's linear rows (m per rad):
+// the shipped Jacobians are written to about 1e-9 m.
+constexpr double segment_length_tolerance_m = 1e-6;
+
+// The segment lengths must describe the model's own chain: the seven upper-limb DOF, the joint
+// axes of a hand Jacobian, and lengths that rebuild that Jacobian's linear rows.
+void check_segment_lengths(const LimbModel& model) {
+  const UpperLimbLengths& l = *model.segment_lengths;
+  const std::pair<double, const char*> lengths[] = {
+      {l.upper_arm_m, "upper_arm"}, {l.forearm_m, "forearm"}, {l.wrist_to_hand_m, "wrist_to_hand"}};
+  for (const auto& [value, key] : lengths)
+    if (!(std::isfinite(value) && value > 0))
+      throw ModelError(std::string("/segment_lengths_m/") + key, "a positive length (m)", number(value));
+  if (model.dof_names != upper_limb_dof_names()) {
+    std::string names;
+    for (const auto& d : upper_limb_dof_names()) names += (names.empty() ? "" : ", ") + d;
+    throw ModelError("/segment_lengths_m", "the upper-limb DOF " + names + " in that order (the chain the lengths describe)",
+                     std::to_string(model.dof_count()) + " DOF starting '" + model.dof_names.front() + "'");
+  }
+  if (!model.hand_jacobian)
+    throw ModelError("/segment_lengths_m", "a hand_jacobian beside the segment lengths (its angular rows are the joint axes)", "none");
+  Eigen::MatrixXd rebuilt;
+  try {
+    rebuilt = upper_limb_hand_jacobian(model.hand_jacobian->bottomRows(3), l);
+  } catch (const std::invalid_argument& e) {
+    throw ModelError("/hand_jacobian", "joint axes (angular rows) that form an upper-limb chain", e.what());
+  }
+  Eigen::Index row = 0, col = 0;
+  const double gap = (rebuilt.topRows(3) - model.hand_jacobian->topRows(3)).cwiseAbs().maxCoeff(&row, &col);
+  if (!(gap <= segment_length_tolerance_m))
+    throw ModelError("/segment_lengths_m", "lengths that rebuild the hand Jacobian's linear rows from its axes (within " +
+                                               number(segment_length_tolerance_m) + " m)",
+                     "a difference of " + number(gap) + " m at /hand_jacobian/" + std::to_string(row) + "/" + std::to_string(col));
+}
+
+}  // namespace
+
 void validate(const LimbModel& model, const ValidationOptions& options) {
   const Eigen::Index n = model.dof_count();
   const Eigen::Index m = model.muscle_count();
@@ -160,6 +199,7 @@ void validate(const LimbModel& model, const ValidationOptions& options) {
     check_shape(*model.hand_jacobian, 6, n, "/hand_jacobian", "a 6 x DOF matrix");
     check_finite(*model.hand_jacobian, "/hand_jacobian");
   }
+  if (model.segment_lengths) check_segment_lengths(model);
 }
 
 }  // namespace tremor

@@ -32,7 +32,8 @@ FrequencyAggregation parse_frequency_aggregation(const std::string& name) {
   if (name == "weighted") return FrequencyAggregation::weighted;
   if (name == "max") return FrequencyAggregation::max;
   if (name == "smooth_max") return FrequencyAggregation::smooth_max;
-  throw std::invalid_argument("unknown frequency aggregation '" + name + "' (expected single, mean, weighted, max or smooth_max)");
+  if (name == "band_power") return FrequencyAggregation::band_power;
+  throw std::invalid_argument("unknown frequency aggregation '" + name + "' (expected single, mean, weighted, max, smooth_max or band_power)");
 }
 
 std::string to_string(FrequencyAggregation a) {
@@ -42,6 +43,7 @@ std::string to_string(FrequencyAggregation a) {
     case FrequencyAggregation::weighted: return "weighted";
     case FrequencyAggregation::max: return "max";
     case FrequencyAggregation::smooth_max: return "smooth_max";
+    case FrequencyAggregation::band_power: return "band_power";
   }
   return "?";
 }

@@ -98,6 +98,48 @@ bool touches_impedance(const ModelDirection& d) {
   return d.inertia.squaredNorm() + d.damping.squaredNorm() + d.stiffness.squaredNorm() > 0;
 }
 
+// The gradient of a value V at angular frequency w with respect to every design variable, given
+// wg (n x m) with dV = Re sum(wg o dG), the frequency's terms t and the workspace that factorised
+// Z(w) (the absorbers' term included). Adjoint: dV = -Re sum(dZ o S^T) + the gain terms, with
+// S = G Lambda^T and Lambda = Z^-T wg = Z^-1 wg (Z complex symmetric). An absorber adds
+// dZ = dz r^T r, so its variables contribute -Re(dz r S r^T).
+void design_gradient(const DesignMap& map, const Eigen::VectorXd& x, double w, const Eigen::MatrixXcd& wg, const FrequencyTerms& t,
+                     const ResponseWorkspace& ws, Eigen::Ref<Eigen::VectorXd> out) {
+  Eigen::MatrixXcd s, lambda;
+  bool have_s = false;
+  auto need_s = [&] {
+    if (have_s) return;
+    ws.solve(wg, lambda);
+    s = t.g * lambda.transpose();
+    have_s = true;
+  };
+  for (Eigen::Index j = 0; j < map.size(); ++j) {
+    const ModelDirection& d = map.direction(j);
+    double dj = 0;
+    if (touches_impedance(d)) {
+      need_s();
+      if (d.dof >= 0) {
+        const Complex dz(d.stiffness(d.dof, d.dof) - w * w * d.inertia(d.dof, d.dof), w * d.damping(d.dof, d.dof));
+        dj -= (dz * s(d.dof, d.dof)).real();
+      } else {
+        dj -= (dz_of(d, w).array() * s.transpose().array()).sum().real();
+      }
+    }
+    for (Eigen::Index k = 0; k < d.peak_force.size(); ++k)
+      if (d.peak_force(k) != 0.0) dj += d.peak_force(k) * (wg.col(k).array() * t.unit.col(k).array()).sum().real();
+    out(j) = dj;
+  }
+  for (const AbsorberSite& a : map.absorbers()) {
+    need_s();
+    const Eigen::RowVectorXcd r = a.row.cast<Complex>();
+    const Complex rsr = (r * s * r.transpose())(0, 0);
+    const AbsorberTerms at = absorber_terms(a.inertia(x), x(a.tuning), x(a.damping_ratio), w);
+    out(a.mass) -= (at.dz_dinertia * a.inertia_per_kg * rsr).real();
+    out(a.tuning) -= (at.dz_dtuning * rsr).real();
+    out(a.damping_ratio) -= (at.dz_ddamping * rsr).real();
+  }
+}
+
 }  // namespace
 
 Eigen::MatrixXd tremor_per_output(const LimbModel& model, const TremorObjectiveSpec& spec, const std::vector<double>& freqs) {
@@ -112,10 +154,63 @@ Eigen::MatrixXd tremor_per_output(const LimbModel& model, const TremorObjectiveS
   return out;
 }
 
+Eigen::MatrixXd tremor_per_output(const DesignMap& map, const Eigen::VectorXd& x, const TremorObjectiveSpec& spec,
+                                  const std::vector<double>& freqs) {
+  const LimbModel model = map.apply(x);
+  if (map.absorbers().empty()) return tremor_per_output(model, spec, freqs);
+  const Eigen::MatrixXd p = output_map_of(model, spec);
+  Eigen::MatrixXd out(spec.hand_output ? 1 : p.rows(), static_cast<Eigen::Index>(freqs.size()));
+  ResponseWorkspace ws(model);
+  FrequencyTerms t;
+  for (std::size_t f = 0; f < freqs.size(); ++f) {
+    ws.bind(map.at_frequency(model, x, angular_frequency(freqs[f])));
+    evaluate_frequency(model, spec, p, freqs[f], false, ws, t);
+    out.col(static_cast<Eigen::Index>(f)) = t.tremor;
+  }
+  return out;
+}
+
+namespace {
+
+// The spec measured at one coordinate y = r q (one output, weight 1): an absorber's attachment.
+TremorObjectiveSpec at_coordinate(const TremorObjectiveSpec& spec) {
+  TremorObjectiveSpec s = spec;
+  s.hand_output = false;
+  s.output_weights = Eigen::VectorXd::Ones(1);
+  s.output_names = {"absorber coordinate"};
+  return s;
+}
+
+double stroke_scale(const AbsorberSite& a) { return a.rotational ? 180.0 / 3.14159265358979323846 : 1000.0; }
+
+}  // namespace
+
+Eigen::MatrixXd absorber_strokes(const DesignMap& map, const Eigen::VectorXd& x, const TremorObjectiveSpec& spec,
+                                 const std::vector<double>& freqs) {
+  const LimbModel model = map.apply(x);
+  const auto& absorbers = map.absorbers();
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(absorbers.size()), static_cast<Eigen::Index>(freqs.size()));
+  const TremorObjectiveSpec at_y = at_coordinate(spec);
+  ResponseWorkspace ws(model);
+  FrequencyTerms t;
+  for (std::size_t f = 0; f < freqs.size(); ++f) {
+    const double w = angular_frequency(freqs[f]);
+    ws.bind(map.at_frequency(model, x, w));
+    for (std::size_t b = 0; b < absorbers.size(); ++b) {
+      const AbsorberSite& a = absorbers[b];
+      evaluate_frequency(model, at_y, a.row, freqs[f], false, ws, t);
+      const AbsorberTerms at = absorber_terms(a.inertia(x), x(a.tuning), x(a.damping_ratio), w);
+      out(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(f)) = stroke_scale(a) * std::abs(at.stroke) * t.tremor(0);
+    }
+  }
+  return out;
+}
+
 double aggregate_frequencies(const TremorObjectiveSpec& s, const Eigen::VectorXd& jf, const Eigen::MatrixXd* djf, Eigen::VectorXd* grad) {
   const Eigen::Index nf = jf.size();
   Eigen::VectorXd q = Eigen::VectorXd::Constant(nf, 1.0 / static_cast<double>(nf));
-  if (!s.frequency_weights.empty() && (s.aggregation == FrequencyAggregation::weighted || s.aggregation == FrequencyAggregation::smooth_max)) {
+  if (!s.frequency_weights.empty() && (s.aggregation == FrequencyAggregation::weighted || s.aggregation == FrequencyAggregation::smooth_max ||
+                                       s.aggregation == FrequencyAggregation::band_power)) {
     q = Eigen::Map<const Eigen::VectorXd>(s.frequency_weights.data(), nf);
     q /= q.sum();
   }
@@ -131,6 +226,11 @@ double aggregate_frequencies(const TremorObjectiveSpec& s, const Eigen::VectorXd
       const double v = jf.maxCoeff(&best);
       if (grad && djf) *grad = djf->col(best);
       return v;
+    }
+    case FrequencyAggregation::band_power: {
+      // mean of J_f^2: dJ = sum_f q_f 2 J_f dJ_f
+      if (grad && djf) *grad = *djf * (2.0 * q.array() * jf.array()).matrix();
+      return q.dot(jf.cwiseProduct(jf));
     }
     case FrequencyAggregation::smooth_max: {
       const double pw = s.smooth_max_power;
@@ -171,47 +271,35 @@ DesignEvaluator::DesignEvaluator(DesignMap map, TremorObjectiveSpec spec, Constr
   }
   if (constraints_.max_added_mass_kg) constraint_names_.push_back("added mass");
   if (constraints_.max_weakness_n) constraint_names_.push_back("weakness");
+  const auto& absorbers = map_.absorbers();
+  for (std::size_t b = 0; b < absorbers.size(); ++b) {
+    const AbsorberSite& a = absorbers[b];
+    const std::optional<double>& bound = a.rotational ? constraints_.max_stroke_deg : constraints_.max_stroke_mm;
+    if (!bound) continue;
+    for (std::size_t f = 0; f < spec_.frequencies_hz.size(); ++f) {
+      stroke_rows_.push_back({b, f, *bound, stroke_scale(a)});
+      constraint_names_.push_back("stroke " + a.label + " at " + std::to_string(spec_.frequencies_hz[f]).substr(0, 5) + " Hz");
+    }
+  }
 }
 
 Eigen::VectorXd DesignEvaluator::objective_per_frequency(const Eigen::VectorXd& x, Eigen::MatrixXd* gradient) const {
   const LimbModel model = map_.apply_checked(x);
   const auto nf = static_cast<Eigen::Index>(spec_.frequencies_hz.size());
-  const Eigen::Index nx = map_.size();
+  const bool absorbers = !map_.absorbers().empty();
   Eigen::VectorXd jf(nf);
-  if (gradient) gradient->setZero(nx, nf);
+  if (gradient) gradient->setZero(map_.size(), nf);
   ResponseWorkspace ws(model);
   FrequencyTerms t;
-  Eigen::MatrixXcd lambda;
   for (Eigen::Index f = 0; f < nf; ++f) {
     const double hz = spec_.frequencies_hz[static_cast<std::size_t>(f)];
+    const double w = angular_frequency(hz);
+    if (absorbers) ws.bind(map_.at_frequency(model, x, w));
     evaluate_frequency(model, spec_, output_map_, hz, gradient != nullptr, ws, t);
     jf(f) = spec_.output_weights.dot(t.tremor);
     if (!gradient) continue;
-    const double w = angular_frequency(hz);
     const Eigen::MatrixXcd wg = output_map_.transpose().cast<Complex>() * t.weight;  // W (n x m): dJ = Re sum W o dG
-    // Adjoint: dJ = -Re sum(dZ o S^T), S = G Lambda^T, Lambda = Z^-T W = Z^-1 W (Z symmetric).
-    Eigen::MatrixXcd s;
-    bool have_s = false;
-    for (Eigen::Index j = 0; j < nx; ++j) {
-      const ModelDirection& d = map_.direction(j);
-      double dj = 0;
-      if (touches_impedance(d)) {
-        if (!have_s) {
-          ws.solve(wg, lambda);
-          s = t.g * lambda.transpose();
-          have_s = true;
-        }
-        if (d.dof >= 0) {
-          const Complex dz(d.stiffness(d.dof, d.dof) - w * w * d.inertia(d.dof, d.dof), w * d.damping(d.dof, d.dof));
-          dj -= (dz * s(d.dof, d.dof)).real();
-        } else {
-          dj -= (dz_of(d, w).array() * s.transpose().array()).sum().real();
-        }
-      }
-      for (Eigen::Index k = 0; k < d.peak_force.size(); ++k)
-        if (d.peak_force(k) != 0.0) dj += d.peak_force(k) * (wg.col(k).array() * t.unit.col(k).array()).sum().real();
-      (*gradient)(j, f) = dj;
-    }
+    design_gradient(map_, x, w, wg, t, ws, gradient->col(f));
   }
   return jf;
 }
@@ -244,6 +332,7 @@ void DesignEvaluator::constraints(const Eigen::VectorXd& x, Eigen::Ref<Eigen::Ve
     Eigen::MatrixXcd g3;
     for (std::size_t f = 0; f < vf.size(); ++f) {
       const double w = angular_frequency(vf[f]);
+      if (!map_.absorbers().empty()) ws.bind(map_.at_frequency(model, x, w));
       ws.impedance(w, g3);
       for (Eigen::Index i = 0; i < n; ++i) {
         const Complex gii = g3(i, i);
@@ -263,6 +352,15 @@ void DesignEvaluator::constraints(const Eigen::VectorXd& x, Eigen::Ref<Eigen::Ve
             }
             (*jacobian)(row, j) = -(std::conj(gii) * dgii).real() / mag;
           }
+          // An absorber: dG3_ii = -dz (r g_i)^2.
+          for (const AbsorberSite& a : map_.absorbers()) {
+            const Complex rg = (a.row.cast<Complex>() * g3.col(i))(0, 0);
+            const AbsorberTerms at = absorber_terms(a.inertia(x), x(a.tuning), x(a.damping_ratio), w);
+            auto add = [&](Eigen::Index var, Complex dz) { (*jacobian)(row, var) += (std::conj(gii) * dz * rg * rg).real() / mag; };
+            add(a.mass, at.dz_dinertia * a.inertia_per_kg);
+            add(a.tuning, at.dz_dtuning);
+            add(a.damping_ratio, at.dz_ddamping);
+          }
         }
         ++row;
       }
@@ -278,6 +376,37 @@ void DesignEvaluator::constraints(const Eigen::VectorXd& x, Eigen::Ref<Eigen::Ve
     Eigen::VectorXd g;
     values(row) = map_.weakness_n(x, jacobian ? &g : nullptr) - *constraints_.max_weakness_n;
     if (jacobian) jacobian->row(row) = g.transpose();
+    ++row;
+  }
+  if (stroke_rows_.empty()) return;
+  // Stroke = scale |rho| T_y: T_y the tremor of the absorber's coordinate (its gradient by the
+  // adjoint, as the objective's), rho = (z - y) / y depending on the absorber's own tuning and damping.
+  const LimbModel model = map_.apply_checked(x);
+  const TremorObjectiveSpec at_y = at_coordinate(spec_);
+  ResponseWorkspace ws(model);
+  FrequencyTerms t;
+  Eigen::VectorXd d_tremor(nx);
+  std::size_t bound_frequency = spec_.frequencies_hz.size();
+  for (const StrokeRow& sr : stroke_rows_) {
+    const double hz = spec_.frequencies_hz[sr.frequency], w = angular_frequency(hz);
+    if (sr.frequency != bound_frequency) {
+      ws.bind(map_.at_frequency(model, x, w));
+      bound_frequency = sr.frequency;
+    }
+    const AbsorberSite& a = map_.absorbers()[sr.absorber];
+    evaluate_frequency(model, at_y, a.row, hz, jacobian != nullptr, ws, t);
+    const AbsorberTerms at = absorber_terms(a.inertia(x), x(a.tuning), x(a.damping_ratio), w);
+    const double rho = std::abs(at.stroke), tremor = t.tremor(0);
+    values(row) = sr.scale * rho * tremor - sr.bound;
+    if (jacobian) {
+      const Eigen::MatrixXcd wg = a.row.transpose().cast<Complex>() * t.weight;
+      design_gradient(map_, x, w, wg, t, ws, d_tremor);
+      jacobian->row(row) = sr.scale * rho * d_tremor.transpose();
+      if (rho > 0) {
+        (*jacobian)(row, a.tuning) += sr.scale * tremor * (std::conj(at.stroke) * at.dstroke_dtuning).real() / rho;
+        (*jacobian)(row, a.damping_ratio) += sr.scale * tremor * (std::conj(at.stroke) * at.dstroke_ddamping).real() / rho;
+      }
+    }
     ++row;
   }
 }

@@ -7,7 +7,7 @@
 namespace tremor {
 
 std::vector<std::string> offered_nlopt_algorithms() {
-  return {"LN_BOBYQA", "LN_COBYLA", "LD_MMA", "LD_SLSQP", "LD_LBFGS", "GN_DIRECT_L", "GN_CRS2_LM", "G_MLSL_LDS"};
+  return {"LN_BOBYQA", "LN_COBYLA", "LN_NELDERMEAD", "LD_MMA", "LD_SLSQP", "LD_LBFGS", "GN_DIRECT_L", "GN_CRS2_LM", "G_MLSL_LDS"};
 }
 
 bool known_nlopt_algorithm(const std::string& name) { return static_cast<int>(nlopt_algorithm_from_string(name.c_str())) >= 0; }

@@ -96,6 +96,11 @@ Design design_of(const SearchSpec& spec, const Placement& placement) {
       iv.kind = c.kind;
       iv.where = place;
       iv.radius_of_gyration_m = c.radius_of_gyration_m;
+      iv.inertia_per_kg_m2 = c.inertia_per_kg_m2;
+      if (!c.sites.empty()) {
+        const auto at = std::find(c.places.begin(), c.places.end(), place);
+        iv.site = c.sites[static_cast<std::size_t>(at - c.places.begin())];
+      }
       iv.variables = c.variables;
       for (auto& v : iv.variables) v.value = v.lower;
       design.interventions.push_back(iv);
@@ -178,8 +183,7 @@ Eigen::VectorXd mean_output_tremor(const std::vector<const LimbModel*>& models, 
                                    const Eigen::VectorXd& x) {
   Eigen::VectorXd sum;
   for (std::size_t i = 0; i < models.size(); ++i) {
-    const LimbModel m = evs[i].map().apply(x);
-    const Eigen::MatrixXd t = tremor_per_output(m, evs[i].spec(), evs[i].spec().frequencies_hz);
+    const Eigen::MatrixXd t = tremor_per_output(evs[i].map(), x, evs[i].spec(), evs[i].spec().frequencies_hz);
     const Eigen::VectorXd mean = t.rowwise().mean();
     sum = sum.size() ? Eigen::VectorXd(sum + mean) : mean;
   }

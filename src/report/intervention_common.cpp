@@ -78,6 +78,10 @@ std::string objective_text(const TremorObjectiveSpec& s, const std::vector<std::
     case FrequencyAggregation::smooth_max:
       t += "; smooth maximum (power mean, p = " + sig(s.smooth_max_power) + ") over " + band_text(s.frequencies_hz);
       break;
+    case FrequencyAggregation::band_power:
+      t += std::string("; band power (the ") + (s.frequency_weights.empty() ? "mean" : "weighted mean") + " of its square, in " +
+           (s.hand_output ? "mm^2" : "rad^2") + ") over " + band_text(s.frequencies_hz);
+      break;
   }
   return t;
 }

@@ -111,11 +111,10 @@ DesignAssessment assess_design(const InterventionProblem& p, const Evaluators& e
   d.label = subset.label;
   d.variable_labels = p.design.variable_labels();
   switch_on(p.design, subset, e.map.size(), d);
-  const LimbModel modified = e.map.apply_checked(d.x);
   d.objective = e.design.objective(d.x);
   d.objective_per_frequency = e.design.objective_per_frequency(d.x);
-  d.tremor = tremor_per_output(modified, e.per_dof, p.report_frequencies_hz);
-  if (e.hand) d.hand_tremor_mm = tremor_per_output(modified, e.per_hand, p.report_frequencies_hz);
+  d.tremor = tremor_per_output(e.map, d.x, e.per_dof, p.report_frequencies_hz);
+  if (e.hand) d.hand_tremor_mm = tremor_per_output(e.map, d.x, e.per_hand, p.report_frequencies_hz);
   d.constraints = checks_of(e.design.constraints(d.x), p.constraints.tolerance);
   d.feasible = std::all_of(d.constraints.begin(), d.constraints.end(), [](const ConstraintCheck& c) { return c.met(); });
   d.added_mass_kg = e.map.added_mass_kg(d.x);

@@ -20,7 +20,7 @@ RankingStudy study_of_search(SearchResult search, const InterventionProblem& pro
   st.baseline_tremor_rad = tremor_per_output(problem.model, per_dof, st.report_frequencies_hz);
   st.best_tremor_rad = st.baseline_tremor_rad;
   if (const PlacementResult* b = st.best_placement())
-    st.best_tremor_rad = tremor_per_output(DesignMap(problem.model, b->design).apply(b->design.values()), per_dof, st.report_frequencies_hz);
+    st.best_tremor_rad = tremor_per_output(DesignMap(problem.model, b->design), b->design.values(), per_dof, st.report_frequencies_hz);
   return st;
 }
 

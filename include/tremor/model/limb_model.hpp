@@ -8,6 +8,8 @@
 // The model knows nothing of files, optimisers or reports.
 #pragma once
 
+#include "tremor/model/kinematics.hpp"
+
 #include <Eigen/Core>
 
 #include <optional>
@@ -62,6 +64,11 @@ struct LimbModel {
   Eigen::VectorXd posture_rad;         ///< n joint angles (rad), or empty when not known
   std::optional<Eigen::MatrixXd> hand_jacobian;  ///< 6 x n: hand linear (m/rad) then angular rows
   std::string hand_jacobian_provenance;
+  /// The upper-limb chain's segment lengths (m), when known. With the joint axes (the hand
+  /// Jacobian's angular rows) they give the Jacobian of any point on the arm, so that devices can be
+  /// attached anywhere (attachment_jacobian()); validate() checks that they reproduce the hand
+  /// Jacobian's linear rows.
+  std::optional<UpperLimbLengths> segment_lengths;
 
   Eigen::Index dof_count() const { return static_cast<Eigen::Index>(dof_names.size()); }
   Eigen::Index muscle_count() const { return static_cast<Eigen::Index>(muscles.size()); }

@@ -38,7 +38,10 @@ std::string to_string(PhaseAssumption p);
 ///              (p = 1) and the max (p -> infinity); with uniform weights it lies between
 ///              N^(-1/p) times the max and the max (for p = 8 and N = 33: 0.65 of it at worst, when
 ///              one frequency dominates) and is differentiable everywhere.
-enum class FrequencyAggregation { single, mean, weighted, max, smooth_max };
+///  band_power  the band power: the mean of J(w)^2 over a grid (weighted by frequency_weights when
+///              given), what device studies report as a reduction of the tremor's power spectral
+///              density; in the squared unit of J.
+enum class FrequencyAggregation { single, mean, weighted, max, smooth_max, band_power };
 FrequencyAggregation parse_frequency_aggregation(const std::string& name);
 std::string to_string(FrequencyAggregation a);
 
@@ -69,6 +72,11 @@ struct ConstraintSpec {
   std::optional<VoluntaryConstraint> voluntary;
   std::optional<double> max_added_mass_kg;
   std::optional<double> max_weakness_n;
+  /// Tuned absorbers' stroke: the amplitude of each absorber's motion relative to its attachment at
+  /// each objective frequency, under the objective's input and phases: at most this many mm
+  /// (translational absorbers) or degrees (rotational ones).
+  std::optional<double> max_stroke_mm;
+  std::optional<double> max_stroke_deg;
   /// The one feasibility tolerance, in each constraint's own units: c(x) <= tolerance is met, and
   /// |c(x)| <= tolerance is active (at its limit). The optimisers are given the same value.
   double tolerance = defaults::constraint_tolerance;
@@ -101,6 +109,13 @@ TremorObjectiveSpec tremor_at_hand(const TremorObjectiveSpec& spec, const LimbMo
 /// Tremor per output (rows) at each frequency (columns) of a model, for reports and sweeps.
 Eigen::MatrixXd tremor_per_output(const LimbModel& model, const TremorObjectiveSpec& resolved_spec,
                                   const std::vector<double>& frequencies_hz);
+/// The same for a design at x (apply(x), not validated), its tuned absorbers included.
+Eigen::MatrixXd tremor_per_output(const DesignMap& map, const Eigen::VectorXd& x, const TremorObjectiveSpec& resolved_spec,
+                                  const std::vector<double>& frequencies_hz);
+/// Each tuned absorber's stroke (rows, mm or degrees: AbsorberSite::rotational) at each frequency
+/// (columns): |(z - y) / y| times the tremor of its coordinate y under the spec's input and phases.
+Eigen::MatrixXd absorber_strokes(const DesignMap& map, const Eigen::VectorXd& x, const TremorObjectiveSpec& resolved_spec,
+                                 const std::vector<double>& frequencies_hz);
 
 /// Aggregates per-frequency objective values J_f (and gradients, columns) over frequency.
 double aggregate_frequencies(const TremorObjectiveSpec& spec, const Eigen::VectorXd& per_frequency,
@@ -134,6 +149,12 @@ class DesignEvaluator {
   ConstraintSpec constraints_;
   Eigen::MatrixXd output_map_;             ///< P: outputs x n
   Eigen::MatrixXd base_voluntary_;         ///< n x voluntary frequencies: |G3_ii(base)|
+  struct StrokeRow {
+    std::size_t absorber = 0;   ///< index into map_.absorbers()
+    std::size_t frequency = 0;  ///< index into spec_.frequencies_hz
+    double bound = 0, scale = 0;  ///< mm or degrees, and the factor from m or rad
+  };
+  std::vector<StrokeRow> stroke_rows_;  ///< after the voluntary, mass and weakness constraints
   std::vector<std::string> constraint_names_;
 };
 

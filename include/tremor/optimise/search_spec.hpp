@@ -5,6 +5,7 @@
 #include "tremor/interventions/intervention.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,11 @@ struct Candidate {
   InterventionKind kind = InterventionKind::joint_impedance;
   std::vector<std::string> places;       ///< DOF names, muscle names, or {"hand"}
   std::vector<DesignVariable> variables; ///< bounds (value = start)
-  double radius_of_gyration_m = 0.0;     ///< point_mass only
+  double radius_of_gyration_m = 0.0;     ///< point_mass, attached_mass, rotational tuned_absorber
+  std::optional<Eigen::Matrix3d> inertia_per_kg_m2;  ///< attached_mass: instead of the radius
+  /// Devices (attached_mass, tuned_absorber, viscoelastic_link): one site per place, in the order
+  /// of `places`, which hold their labels (DeviceSite::label()).
+  std::vector<DeviceSite> sites;
   int max_places = 1;                    ///< at most this many places at once (toxin in up to m muscles)
 };
 
