@@ -441,35 +441,3 @@ TEST_CASE("H2 optimum (Warburton 1982): the band power over a wide band finds it
   CHECK(std::abs(r.x(1) - f_opt) < 1e-4);
   CHECK(std::abs(r.x(2) - zeta_opt) < 1e-4);
 }
-
-TEST_CASE("scratch H-infinity", "[.scratch]") {
-  const double mu = 0.1;
-  const double s = std::sqrt(4 + 3 * mu);
-  const double f_opt = 2 / (1 + mu) * std::sqrt(2 * (16 + 23 * mu + 9 * mu * mu + 2 * (2 + mu) * s) / (3 * (64 + 80 * mu + 27 * mu * mu)));
-  const double zeta_opt = 0.25 * std::sqrt((8 + 9 * mu - 4 * s) / (1 + mu));
-  const LimbModel p = primary(1.0);
-  Intervention a = absorber_at(dof_site("J"), mu, 0.85, 0.1, 1.0);
-  a.variables[0] = variable("mass", mu, mu, mu);
-  a.variables[1] = variable("tuning_hz", 0.8, 1.0, 0.85);
-  a.variables[2] = variable("damping_ratio", 0.05, 0.4, 0.1);
-  const Design design{{a}};
-  const DesignMap map(p, design);
-  TremorObjectiveSpec spec;
-  spec.aggregation = std::getenv("AGG") ? parse_frequency_aggregation(std::getenv("AGG")) : FrequencyAggregation::max;
-  spec.smooth_max_power = std::getenv("POW") ? std::atof(std::getenv("POW")) : 8;
-  spec.output_weights = Eigen::VectorXd::Ones(1);
-  spec.frequencies_hz = frequency_grid(std::atof(std::getenv("LO")), std::atof(std::getenv("HI")), std::atof(std::getenv("STEP")));
-  const DesignEvaluator ev(map, spec);
-  OptimisationProblem op;
-  op.lower = design.lower_bounds();
-  op.upper = design.upper_bounds();
-  op.start = design.values();
-  op.objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g) { return ev.objective(x, g); };
-  OptimiserSpec os;
-  os.algorithm = std::getenv("ALG");
-  os.relative_tolerance = 1e-14;
-  os.max_evaluations = std::atoi(std::getenv("EVALS"));
-  const OptimiserResult r = minimise(op, os);
-  std::printf("%s %s evals %d  f %.7f (%.2e)  zeta %.7f (%.2e)  peak %.6f  %.2f s\n", to_string(r.status).c_str(), r.message.c_str(), r.evaluations,
-              r.x(1), r.x(1) - f_opt, r.x(2), r.x(2) - zeta_opt, r.objective * p.stiffness(0, 0), r.seconds);
-}
