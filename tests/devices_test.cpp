@@ -11,9 +11,12 @@
 #include "tremor/response/modes.hpp"
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <complex>
+#include <filesystem>
+#include <map>
 #include <tuple>
 
 using namespace tremor;
@@ -55,6 +58,7 @@ DeviceSite point_site(Segment segment, double distance, const Eigen::Vector3d& d
   s.kind = SiteKind::point;
   s.point = on(segment, distance);
   s.direction = direction;
+  s.directed = true;
   return s;
 }
 
@@ -440,4 +444,67 @@ TEST_CASE("H2 optimum (Warburton 1982): the band power over a wide band finds it
   REQUIRE(usable(r.status));
   CHECK(std::abs(r.x(1) - f_opt) < 1e-4);
   CHECK(std::abs(r.x(2) - zeta_opt) < 1e-4);
+}
+
+TEST_CASE("problems/absorber.json: each absorber beats the plain mass at its point, and the committed ranking is a fresh run's", "[devices][results]") {
+  const std::string dir = test::temp_dir("absorber-problem");
+  const auto r = test::run_cli("optimise \"" + test::source_path("problems/absorber.json") + "\" --out \"" + dir + "/out\" --no-plots --quiet");
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json fresh = nlohmann::json::parse(test::read_text(dir + "/out/ranking.json"));
+  const nlohmann::json committed = nlohmann::json::parse(test::read_text(test::source_path("results/absorber/ranking.json")));
+  CHECK(fresh["best"] == committed["best"]);
+  REQUIRE(fresh["absorbers"].size() == committed["absorbers"].size());
+  for (std::size_t i = 0; i < fresh["absorbers"].size(); ++i) {
+    const auto& a = fresh["absorbers"][i];
+    const auto& b = committed["absorbers"][i];
+    CHECK(a["placement"] == b["placement"]);
+    CHECK(a["tuning_hz"].get<double>() == Approx(b["tuning_hz"].get<double>()).epsilon(1e-6));
+    CHECK(a["damping_ratio"].get<double>() == Approx(b["damping_ratio"].get<double>()).margin(1e-6));
+  }
+  // At every point both were tried, the tuned absorber lowers the objective more than the same 30 g
+  // as a plain mass, and every absorber is tuned near the tremor (within 10% of 6 Hz).
+  std::map<std::string, double> reduction;
+  for (const auto& p : fresh["placements"]) reduction[p["label"].get<std::string>()] = p["reduction_percent"].get<double>();
+  for (const char* point : {"forearm 0.100 m", "forearm 0.200 m", "hand 0.069 m"}) {
+    const double plain = reduction.at(std::string("plain mass@") + point);
+    for (const char* axis : {"x", "y", "z"}) {
+      INFO(point << " along " << axis);
+      CHECK(reduction.at(std::string("absorber@") + point + " along " + axis) > plain);
+    }
+  }
+  for (const auto& a : fresh["absorbers"]) CHECK(std::abs(a["tuning_ratio"].get<double>() - 1.0) < 0.1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("problems/orthosis_cuffs.json: the damper alone is the default problem's ideal WFE orthosis, the cuffs' mass costs voluntary movement", "[devices][results]") {
+  // The damper's stretch is the wrist's flexion times its 3 cm lever, nothing else to first order.
+  const LimbModel m = published_model();
+  DeviceSite span;
+  span.kind = SiteKind::span;
+  span.point = on(Segment::forearm, 0.2);
+  span.point.offset_m = Eigen::Vector3d(0, 0, 0.03);
+  span.second = on(Segment::hand, 0.05);
+  span.second.offset_m = Eigen::Vector3d(0, 0, 0.03);
+  const Eigen::RowVectorXd r = device_row(m, span, "damper");
+  CHECK(std::abs(std::abs(r(5)) - 0.03) < 1e-12);
+  CHECK((r.head(5).cwiseAbs().maxCoeff() < 1e-12));
+
+  const std::string dir = test::temp_dir("orthosis-cuffs");
+  const auto run = test::run_cli("evaluate \"" + test::source_path("problems/orthosis_cuffs.json") + "\" --out \"" + dir + "/out\" --no-plots --quiet");
+  REQUIRE(run.exit_code == 0);
+  const nlohmann::json e = nlohmann::json::parse(test::read_text(dir + "/out/evaluation.json"));
+  const nlohmann::json ideal = nlohmann::json::parse(test::read_text(test::source_path("results/default/ranking.json")));
+  double ideal_wfe = 0;
+  for (const auto& p : ideal["placements"])
+    if (p["label"] == "orthosis@WFE") ideal_wfe = p["reduction_percent"].get<double>();
+  const auto& designs = e["designs"];
+  REQUIRE(designs.size() == 4);
+  // 26.2 N s/m at 3 cm is 0.02358 N m s/rad, the ideal orthosis's 0.0236 to its three digits.
+  CHECK(std::abs(designs[1]["reduction_percent"].get<double>() - ideal_wfe) < 0.01);
+  CHECK(designs[1]["feasible"] == true);
+  CHECK(designs[0]["feasible"] == false);  // with the cuffs, voluntary movement falls too far
+  const nlohmann::json committed = nlohmann::json::parse(test::read_text(test::source_path("results/orthosis_cuffs/evaluation.json")));
+  for (std::size_t i = 0; i < designs.size(); ++i)
+    CHECK(designs[i]["reduction_percent"].get<double>() == Approx(committed["designs"][i]["reduction_percent"].get<double>()).epsilon(1e-9));
+  std::filesystem::remove_all(dir);
 }

@@ -81,7 +81,7 @@ std::string direction_label(const Eigen::Vector3d& u, bool segment_frame) {
 std::string DeviceSite::label() const {
   switch (kind) {
     case SiteKind::dof: return dof;
-    case SiteKind::point: return point_label(point) + " along " + direction_label(direction, segment_frame);
+    case SiteKind::point: return directed ? point_label(point) + " along " + direction_label(direction, segment_frame) : point_label(point);
     case SiteKind::rotation: return "about " + dof + " axis";
     case SiteKind::span: return point_label(point) + " to " + point_label(second);
   }
@@ -189,6 +189,10 @@ Eigen::Vector3d world_direction(const ArmKinematics& k, const DeviceSite& site) 
 }
 
 }  // namespace
+
+Eigen::MatrixXd device_jacobian(const LimbModel& model, const AttachmentPoint& point, const std::string& who) {
+  return point_jacobian(arm_kinematics(model, who), point, who);
+}
 
 Eigen::RowVectorXd device_row(const LimbModel& m, const DeviceSite& site, const std::string& who) {
   const Eigen::Index n = m.dof_count();
@@ -323,7 +327,7 @@ DesignMap::DesignMap(const LimbModel& base, Design design) : base_(base), design
         }
         case InterventionKind::attached_mass: {
           if (v.name != "mass") throw DesignError(who + ": unknown variable '" + v.name + "' (expected mass)");
-          const Eigen::MatrixXd jac = point_jacobian(arm_kinematics(base_, who), iv.site.point, who);
+          const Eigen::MatrixXd jac = device_jacobian(base_, iv.site.point, who);
           const Eigen::MatrixXd jv = jac.topRows(3), jw = jac.bottomRows(3);
           const Eigen::Matrix3d per_kg = iv.inertia_per_kg_m2 ? *iv.inertia_per_kg_m2
                                                               : Eigen::Matrix3d(iv.radius_of_gyration_m * iv.radius_of_gyration_m * Eigen::Matrix3d::Identity());

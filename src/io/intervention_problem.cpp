@@ -139,6 +139,7 @@ std::vector<DeviceSite> read_point_sites(const Node& at, bool directed, bool all
   site.point.distance_m = at.at("distance_m").non_negative_number();
   if (auto o = at.find("offset_m")) site.point.offset_m = o->vector(3);
   if (!directed) return {site};
+  site.directed = true;
   if (auto f = at.find("frame")) {
     const std::string frame = f->string();
     if (frame != "world" && frame != "segment") f->fail("\"world\" or \"segment\"");
@@ -196,7 +197,12 @@ std::vector<DeviceSite> read_sites(const Node& node, InterventionKind kind, bool
 void check_site(const Node& node, const DeviceSite& site, const InterventionProblem& p) {
   auto check = [&](const LimbModel& model, const std::string& path) {
     try {
-      (void)device_row(model, site, "the device at " + site.label());
+      const std::string who = "the device at " + site.label();
+      if (site.kind == SiteKind::point && !site.directed) {  // a mass: the point as a whole must move
+        if (!(device_jacobian(model, site.point, who).norm() > 0)) throw DesignError(who + ": no joint moves that point");
+      } else {
+        (void)device_row(model, site, who);
+      }
     } catch (const DesignError& e) {
       node.fail("a site that the model " + path + " can place a device at", e.what());
     }

@@ -356,6 +356,8 @@ std::string constraints_paragraph(const ConstraintSpec& spec) {
                    fixed(100 * spec.voluntary->max_loss, 0) + "% at " + band_text(spec.voluntary->frequencies_hz));
   if (spec.max_added_mass_kg) cons.push_back("added mass at most " + sig(*spec.max_added_mass_kg) + " kg");
   if (spec.max_weakness_n) cons.push_back("weakness (peak force removed, sum of r_k C_k) at most " + sig(*spec.max_weakness_n) + " N");
+  if (spec.max_stroke_mm) cons.push_back("a translational absorber's stroke (its motion relative to its attachment) at most " + sig(*spec.max_stroke_mm) + " mm");
+  if (spec.max_stroke_deg) cons.push_back("a rotational absorber's stroke at most " + sig(*spec.max_stroke_deg) + " degrees");
   return "**Constraints:** " + (cons.empty() ? std::string("none") : join(cons, "; ")) + ".";
 }
 

@@ -21,11 +21,28 @@ namespace {
 using namespace report_detail;
 using ojson = Json;
 
+bool is_device(InterventionKind kind) {
+  return kind == InterventionKind::attached_mass || kind == InterventionKind::tuned_absorber || kind == InterventionKind::viscoelastic_link;
+}
+
+/// A variable's name as a reader says it ("tuning_hz" is the tuning, its unit says Hz).
+std::string variable_name(const std::string& name) {
+  if (name == "tuning_hz") return "tuning";
+  if (name == "damping_ratio") return "damping ratio";
+  return name;
+}
+
+/// The amounts of a design, each after the place it acts at; a device alone in its design (its
+/// long site label already names the placement) without it.
 std::string amounts_text(const Design& d) {
   std::string out;
-  for (const auto& iv : d.interventions)
+  for (const auto& iv : d.interventions) {
+    const bool device = is_device(iv.kind);
+    const std::string where = device && d.interventions.size() == 1 ? "" : iv.where + " ";
     for (const auto& v : iv.variables)
-      out += (out.empty() ? "" : "; ") + iv.where + " " + v.name + " " + sig(v.value, 3) + (v.unit == "1" || v.unit.empty() ? "" : " " + v.unit);
+      out += (out.empty() ? "" : "; ") + where + (device ? variable_name(v.name) : v.name) + " " + sig(v.value, 3) +
+             (v.unit == "1" || v.unit.empty() ? "" : " " + v.unit);
+  }
   return out;
 }
 
@@ -129,6 +146,21 @@ std::string ranking_json(const InterventionProblem& problem, const RankingStudy&
   ojson placements = ojson::array();
   for (std::size_t k = 0; k < r.placements.size(); ++k) placements.push_back(placement_json(r.placements[k], rank_of(r, k)));
   j["placements"] = placements;
+  if (!study.absorbers.empty()) {
+    j["tremor_frequency_hz"] = study.tremor_frequency_hz;
+    ojson absorbers = ojson::array();
+    for (const AbsorberSummary& a : study.absorbers)
+      absorbers.push_back({{"placement", r.placements[a.placement].label},
+                           {"rank", rank_of(r, a.placement) ? ojson(*rank_of(r, a.placement)) : ojson(nullptr)},
+                           {"absorber", a.label},
+                           {"mass_kg", a.mass_kg},
+                           {"tuning_hz", a.tuning_hz},
+                           {"tuning_ratio", a.tuning_ratio},
+                           {"damping_ratio", a.damping_ratio},
+                           {"rotational", a.rotational},
+                           {a.rotational ? "max_stroke_deg" : "max_stroke_mm", a.max_stroke}});
+    j["absorbers"] = absorbers;
+  }
   return j.dump(1) + "\n";
 }
 
@@ -283,7 +315,9 @@ std::string constraints_paragraph(const ConstraintSpec& c) {
        << sig(c.voluntary->frequencies_hz.back(), 3) << " Hz may fall by at most " << sig(100 * c.voluntary->max_loss, 3) << "%);";
   if (c.max_added_mass_kg) md << " added mass at most " << sig(*c.max_added_mass_kg, 3) << " kg;";
   if (c.max_weakness_n) md << " weakness at most " << sig(*c.max_weakness_n, 3) << " N;";
-  if (!c.voluntary && !c.max_added_mass_kg && !c.max_weakness_n) md << " none;";
+  if (c.max_stroke_mm) md << " a translational absorber's stroke at most " << sig(*c.max_stroke_mm, 3) << " mm;";
+  if (c.max_stroke_deg) md << " a rotational absorber's stroke at most " << sig(*c.max_stroke_deg, 3) << " degrees;";
+  if (!c.voluntary && !c.max_added_mass_kg && !c.max_weakness_n && !c.max_stroke_mm && !c.max_stroke_deg) md << " none;";
   md << " bounds on every amount. Feasibility tolerance " << sig(c.tolerance, 3)
      << " in each constraint's own units: a constraint within it of its limit is active, beyond it violated.";
   return md.str();
@@ -386,6 +420,34 @@ Section ranking_section(const InterventionProblem& problem, const SearchResult& 
   return s;
 }
 
+/// "## Tuned absorbers": each ranked absorber's tuning, damping and largest stroke.
+Section absorbers_section(const InterventionProblem& problem, const RankingStudy& study, std::size_t table_rows) {
+  Section s;
+  s.title = "Tuned absorbers";
+  s.text("Each ranked placement's absorbers at their optimum. The tuning is the absorber's own natural frequency sqrt(k/m)/(2 pi), "
+         "and its ratio is to the tremor's frequency, " + sig(study.tremor_frequency_hz, 3) +
+         " Hz (where the objective is largest without intervention); the damping ratio c/(2 sqrt(k m)) is of the absorber's own "
+         "frequency. The stroke is the amplitude of the absorber's motion relative to its attachment under the objective's input, "
+         "the largest over the objective's frequencies" +
+         (problem.constraints.max_stroke_mm || problem.constraints.max_stroke_deg
+              ? std::string(" (bounded by the constraints: ") +
+                    (problem.constraints.max_stroke_mm ? sig(*problem.constraints.max_stroke_mm, 3) + " mm" : std::string("none")) +
+                    " translational, " +
+                    (problem.constraints.max_stroke_deg ? sig(*problem.constraints.max_stroke_deg, 3) + " degrees" : std::string("none")) +
+                    " rotational)."
+              : std::string(" (not bounded)."))) ;
+  std::vector<std::vector<std::string>> rows;
+  for (const AbsorberSummary& a : study.absorbers) {
+    if (rows.size() >= table_rows) break;
+    const std::optional<int> rank = rank_of(study.search, a.placement);
+    rows.push_back({rank ? std::to_string(*rank) : "–", study.search.placements[a.placement].label, sig(a.mass_kg * 1000, 3) + " g",
+                    sig(a.tuning_hz, 4) + " Hz", sig(a.tuning_ratio, 4), sig(a.damping_ratio, 3),
+                    sig(a.max_stroke, 3) + (a.rotational ? " deg" : " mm")});
+  }
+  s.text(table_block({"rank", "placement", "mass", "tuning", "tuning ratio", "damping ratio", "largest stroke"}, rows));
+  return s;
+}
+
 /// "## Harmful placements": each harmful placement's largest increase among the probes.
 Section harmful_section(const SearchResult& r) {
   Section s;
@@ -444,6 +506,7 @@ void write_ranking_report(const InterventionProblem& problem, const RankingStudy
   sections.push_back(question_section(problem, study.search));
   sections.push_back(answer_section(problem, study));
   sections.push_back(ranking_section(problem, study.search, options.table_rows));
+  if (!study.absorbers.empty()) sections.push_back(absorbers_section(problem, study, options.table_rows));
   if (harmful_count(study.search) > 0) sections.push_back(harmful_section(study.search));
   sections.push_back(figures_section(problem, study, options.table_rows));
   write_data(folder, sections);

@@ -21,6 +21,34 @@ RankingStudy study_of_search(SearchResult search, const InterventionProblem& pro
   st.best_tremor_rad = st.baseline_tremor_rad;
   if (const PlacementResult* b = st.best_placement())
     st.best_tremor_rad = tremor_per_output(DesignMap(problem.model, b->design), b->design.values(), per_dof, st.report_frequencies_hz);
+
+  // Tuned absorbers: their tuning against the tremor's frequency, and their largest stroke.
+  const TremorObjectiveSpec objective = resolve(problem.objective, problem.model);
+  const Eigen::VectorXd baseline = objective.output_weights.transpose() * tremor_per_output(problem.model, objective, objective.frequencies_hz);
+  Eigen::Index peak = 0;
+  baseline.maxCoeff(&peak);
+  st.tremor_frequency_hz = objective.frequencies_hz[static_cast<std::size_t>(peak)];
+  for (std::size_t k = 0; k < st.search.placements.size(); ++k) {
+    const PlacementResult& p = st.search.placements[k];
+    if (!p.ranked()) continue;
+    const DesignMap map(problem.model, p.design);
+    if (map.absorbers().empty()) continue;
+    const Eigen::VectorXd x = p.design.values();
+    const Eigen::MatrixXd strokes = absorber_strokes(map, x, objective, objective.frequencies_hz);
+    for (std::size_t a = 0; a < map.absorbers().size(); ++a) {
+      const AbsorberSite& site = map.absorbers()[a];
+      AbsorberSummary s;
+      s.placement = k;
+      s.label = site.label;
+      s.mass_kg = x(site.mass);
+      s.tuning_hz = x(site.tuning);
+      s.damping_ratio = x(site.damping_ratio);
+      s.tuning_ratio = s.tuning_hz / st.tremor_frequency_hz;
+      s.rotational = site.rotational;
+      s.max_stroke = strokes.row(static_cast<Eigen::Index>(a)).maxCoeff();
+      st.absorbers.push_back(s);
+    }
+  }
   return st;
 }
 

@@ -56,6 +56,7 @@ struct DeviceSite {
   /// its proximal flexion axis SFE, EFE or WFE made orthogonal to x, z = x cross y).
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();
   bool segment_frame = false;
+  bool directed = false;      ///< point: whether the device acts along `direction` (an absorber), or at the point as a whole (a mass)
   /// "FPS", "forearm 0.200 m", "forearm 0.200 m along x", "forearm 0.050 m to hand 0.040 m", ...
   std::string label() const;
 };
@@ -66,6 +67,11 @@ struct DeviceSite {
 /// segment), an unknown DOF, a distance beyond the segment, a direction that is not a unit vector,
 /// a link whose ends coincide, or a coordinate that no joint moves.
 Eigen::RowVectorXd device_row(const LimbModel& model, const DeviceSite& site, const std::string& who);
+
+/// The 6 x n Jacobian of a point on the arm of `model` (attachment_jacobian() with the model's
+/// joint axes and segment lengths). Throws DesignError, prefixed by `who`, when the model has no
+/// hand Jacobian or segment lengths, or the distance lies beyond the segment.
+Eigen::MatrixXd device_jacobian(const LimbModel& model, const AttachmentPoint& point, const std::string& who);
 
 /// One continuous design variable with its bounds (both inclusive) and a value (the amount to
 /// evaluate, or the optimiser's start).

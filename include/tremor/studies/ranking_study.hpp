@@ -11,9 +11,20 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace tremor {
+
+/// A tuned absorber of a ranked placement, at its optimum.
+struct AbsorberSummary {
+  std::size_t placement = 0;   ///< index into RankingStudy::search.placements
+  std::string label;           ///< the absorber's intervention label
+  double mass_kg = 0, tuning_hz = 0, damping_ratio = 0;
+  double tuning_ratio = 0;     ///< tuning_hz / RankingStudy::tremor_frequency_hz
+  bool rotational = false;     ///< stroke in degrees (else mm)
+  double max_stroke = 0;       ///< the largest stroke over the objective's frequencies (mm or degrees)
+};
 
 struct RankingStudy {
   SearchResult search;
@@ -24,6 +35,10 @@ struct RankingStudy {
   std::vector<double> report_frequencies_hz;  ///< the problem's report band (Hz)
   Eigen::MatrixXd baseline_tremor_rad;  ///< DOF x report frequency, the problem's model without intervention
   Eigen::MatrixXd best_tremor_rad;      ///< the same with the best placement (= baseline without one)
+  /// The frequency absorbers' tuning ratios refer to: the objective frequency at which the baseline
+  /// objective is largest (the only one for the single aggregation).
+  double tremor_frequency_hz = 0;
+  std::vector<AbsorberSummary> absorbers;  ///< every tuned absorber of the ranked placements, in rank order
 
   const PlacementResult* best_placement() const { return best ? &search.placements[*best] : nullptr; }
 };
