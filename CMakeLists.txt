@@ -116,7 +116,7 @@ function(tremor_layer layer)
 endfunction()
 
 include(GNUInstallDirs)
-tremor_layer(model PUBLIC_DEPS Eigen3::Eigen LOADER_SOURCES limb_model.cpp)
+tremor_layer(model PUBLIC_DEPS Eigen3::Eigen LOADER_SOURCES limb_model.cpp kinematics.cpp)
 tremor_layer(response PUBLIC_DEPS tremor::model LOADER_SOURCES frequency_grid.cpp input_signals.cpp decay.cpp state_space.cpp)
 if(TREMOR_SANITIZE)
   # The wide kernels work on the arrays their instrumented callers lay out and read back, and

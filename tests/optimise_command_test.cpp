@@ -52,7 +52,7 @@ TEST_CASE("tremor optimise refuses a problem without candidates, and a bad libra
 
 TEST_CASE("every shipped optimise problem: ranking.json is byte-identical at 1, 2 and 4 threads", "[optimise-cli][threads]") {
   const std::string dir = test::temp_dir("optimise-threads");
-  for (const char* name : {"default", "inertia", "stiffness_orthosis", "utensil", "toxin", "robust_postures", "nlopt_vs_ipopt", "absorber"}) {
+  for (const char* name : {"default", "inertia", "stiffness_orthosis", "utensil", "toxin", "robust_postures", "nlopt_vs_ipopt", "absorber", "absorber_gebai"}) {
     const std::string problem = test::source_path(std::string("problems/") + name + ".json");
     std::string first;
     for (int threads : {1, 2, 4}) {

@@ -440,11 +440,12 @@ Section absorbers_section(const InterventionProblem& problem, const RankingStudy
   for (const AbsorberSummary& a : study.absorbers) {
     if (rows.size() >= table_rows) break;
     const std::optional<int> rank = rank_of(study.search, a.placement);
-    rows.push_back({rank ? std::to_string(*rank) : "–", study.search.placements[a.placement].label, sig(a.mass_kg * 1000, 3) + " g",
+    const std::string site = a.label.substr(a.label.find('@') + 1);
+    rows.push_back({rank ? std::to_string(*rank) : "–", study.search.placements[a.placement].label, site, sig(a.mass_kg * 1000, 3) + " g",
                     sig(a.tuning_hz, 4) + " Hz", sig(a.tuning_ratio, 4), sig(a.damping_ratio, 3),
                     sig(a.max_stroke, 3) + (a.rotational ? " deg" : " mm")});
   }
-  s.text(table_block({"rank", "placement", "mass", "tuning", "tuning ratio", "damping ratio", "largest stroke"}, rows));
+  s.text(table_block({"rank", "placement", "absorber", "mass", "tuning", "tuning ratio", "damping ratio", "largest stroke"}, rows));
   return s;
 }
 
