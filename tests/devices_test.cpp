@@ -508,3 +508,29 @@ TEST_CASE("problems/orthosis_cuffs.json: the damper alone is the default problem
     CHECK(designs[i]["reduction_percent"].get<double>() == Approx(committed["designs"][i]["reduction_percent"].get<double>()).epsilon(1e-9));
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("absorbers in the time domain: the best placement's model with its absorbers as DOF runs through impulse and modes", "[devices][cli]") {
+  const std::string dir = test::temp_dir("absorber-time-domain");
+  auto r = test::run_cli("optimise \"" + test::source_path("problems/absorber.json") + "\" --out \"" + dir + "/out\" --no-plots --quiet");
+  REQUIRE(r.exit_code == 0);
+  const LimbModel best = load_model(dir + "/out/best_model.json");
+  REQUIRE(best.dof_count() == 8);
+  CHECK_THAT(best.dof_names.back(), Catch::StartsWith("absorber: tuned_absorber@"));
+  // Its G on the limb's DOF is the design's, by the other route (the Schur complement).
+  const nlohmann::json ranking = nlohmann::json::parse(test::read_text(dir + "/out/ranking.json"));
+  const LimbModel m = published_model();
+  Intervention a = absorber_at(point_site(Segment::forearm, 0.2, Eigen::Vector3d::UnitZ()), ranking["absorbers"][0]["mass_kg"].get<double>(),
+                               ranking["absorbers"][0]["tuning_hz"].get<double>(), ranking["absorbers"][0]["damping_ratio"].get<double>());
+  REQUIRE(ranking["best"] == "absorber@forearm 0.200 m along z");
+  const DesignMap map(m, Design{{a}});
+  const Eigen::VectorXd x = map.design().values();
+  for (double hz : {4.0, 6.0, 9.0}) {
+    const Eigen::MatrixXcd schur = transfer_matrix(map.at_frequency(map.apply(x), x, 2 * pi * hz), hz);
+    CHECK((transfer_matrix(best, hz).topRows(7) - schur).cwiseAbs().maxCoeff() < 1e-9 * schur.cwiseAbs().maxCoeff());
+  }
+  r = test::run_cli("modes --model \"" + dir + "/out/best_model.json\"");
+  CHECK(r.exit_code == 0);
+  r = test::run_cli("impulse --model \"" + dir + "/out/best_model.json\" --out \"" + dir + "/impulse.json\"");
+  CHECK(r.exit_code == 0);
+  std::filesystem::remove_all(dir);
+}

@@ -2,6 +2,7 @@
 #include "cli_common.hpp"
 
 #include "tremor/io/intervention_problem.hpp"
+#include "tremor/io/model_io.hpp"
 #include "tremor/model/defaults.hpp"
 #include "tremor/report/evaluation_report.hpp"
 #include "tremor/report/sweep_report.hpp"
@@ -74,6 +75,8 @@ Command add_evaluate(CLI::App& app) {
             ro.plots = !o->no_plots;
             ro.gnuplot = o->gnuplot;
             write_evaluation_report(result, folder, ro);
+            // The limb with its absorbers as extra DOF, for `tremor modes`, `impulse` and `simulate`.
+            if (result.designed_model) folder.write("designed_model.json", model_to_json(*result.designed_model));
             folder.commit();
             if (!o->quiet) std::cerr << "\nevaluate: wrote " << folder.target().string() << " in " << seconds_since(start) << " s\n";
             return 0;

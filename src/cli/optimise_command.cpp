@@ -2,6 +2,7 @@
 #include "cli_common.hpp"
 
 #include "tremor/io/intervention_problem.hpp"
+#include "tremor/io/model_io.hpp"
 #include "tremor/optimise/placement_search.hpp"
 #include "tremor/report/ranking_report.hpp"
 
@@ -68,6 +69,8 @@ Command add_optimise(CLI::App& app) {
             ro.plots = !o->no_plots;
             ro.gnuplot = o->gnuplot;
             write_ranking_report(problem, study, folder, ro);
+            // The limb with the best placement's absorbers as extra DOF, for the time-domain commands.
+            if (study.best_model) folder.write("best_model.json", model_to_json(*study.best_model));
             folder.commit();
             const double seconds = seconds_since(start);
             if (!o->quiet) {

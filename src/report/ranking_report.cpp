@@ -446,6 +446,9 @@ Section absorbers_section(const InterventionProblem& problem, const RankingStudy
                     sig(a.max_stroke, 3) + (a.rotational ? " deg" : " mm")});
   }
   s.text(table_block({"rank", "placement", "absorber", "mass", "tuning", "tuning ratio", "damping ratio", "largest stroke"}, rows));
+  if (study.best_model)
+    s.text("`best_model.json` is the limb with the best placement, each absorber an extra DOF (its displacement), in the limb-model "
+           "format: `tremor modes`, `impulse` and `simulate --model` read it, so the absorbers' effect can be seen in the time domain.");
   return s;
 }
 

@@ -148,6 +148,7 @@ EvaluationResult evaluate_problem(const InterventionProblem& p) {
   const Evaluators evaluators(p, r.objective);
   const std::vector<double> posture_before = assess_baseline(p, evaluators, r);
   for (const DesignSubset& subset : design_subsets(p.design)) r.designs.push_back(assess_design(p, evaluators, subset, posture_before));
+  if (!evaluators.map.absorbers().empty()) r.designed_model = evaluators.map.augmented_model(p.design.values());
   return r;
 }
 

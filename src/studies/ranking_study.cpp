@@ -19,8 +19,11 @@ RankingStudy study_of_search(SearchResult search, const InterventionProblem& pro
   const TremorObjectiveSpec per_dof = tremor_at_every_dof(problem.objective, problem.model);
   st.baseline_tremor_rad = tremor_per_output(problem.model, per_dof, st.report_frequencies_hz);
   st.best_tremor_rad = st.baseline_tremor_rad;
-  if (const PlacementResult* b = st.best_placement())
-    st.best_tremor_rad = tremor_per_output(DesignMap(problem.model, b->design), b->design.values(), per_dof, st.report_frequencies_hz);
+  if (const PlacementResult* b = st.best_placement()) {
+    const DesignMap best(problem.model, b->design);
+    st.best_tremor_rad = tremor_per_output(best, b->design.values(), per_dof, st.report_frequencies_hz);
+    if (!best.absorbers().empty()) st.best_model = best.augmented_model(b->design.values());
+  }
 
   // Tuned absorbers: their tuning against the tremor's frequency, and their largest stroke.
   const TremorObjectiveSpec objective = resolve(problem.objective, problem.model);

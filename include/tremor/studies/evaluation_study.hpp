@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,10 @@ struct EvaluationResult {
   std::vector<DesignAssessment> designs;
   bool robust = false;
   PostureCombination combine = PostureCombination::mean;
+  /// With tuned absorbers: the limb with all the interventions and each absorber as an extra DOF
+  /// (DesignMap::augmented_model), for the time-domain commands (`tremor evaluate` writes it as
+  /// designed_model.json).
+  std::optional<LimbModel> designed_model;
 };
 
 /// Evaluates the problem's interventions (all together, then each alone when there are several)

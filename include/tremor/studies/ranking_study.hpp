@@ -39,6 +39,10 @@ struct RankingStudy {
   /// objective is largest (the only one for the single aggregation).
   double tremor_frequency_hz = 0;
   std::vector<AbsorberSummary> absorbers;  ///< every tuned absorber of the ranked placements, in rank order
+  /// When the best placement has tuned absorbers: the limb with it, each absorber an extra DOF
+  /// (DesignMap::augmented_model), for the time-domain commands (`tremor optimise` writes it as
+  /// best_model.json).
+  std::optional<LimbModel> best_model;
 
   const PlacementResult* best_placement() const { return best ? &search.placements[*best] : nullptr; }
 };
