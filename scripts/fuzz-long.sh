@@ -22,7 +22,7 @@ esac
 shift 3
 
 scripts/install-deps.sh >/dev/null
-cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DTREMOR_FUZZ=ON >/dev/null
+scripts/configure.sh build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DTREMOR_FUZZ=ON
 cmake --build build-fuzz -j2 --target "tremor_fuzz_$harness"
 
 dir=build-fuzz/tests/fuzz

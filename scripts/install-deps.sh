@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake ninja-build pkg-config
   clang libclang-rt-dev  # the fuzz harnesses: Clang, libFuzzer and its sanitizer runtimes
   libeigen3-dev
   libnlopt-dev libnlopt-cxx-dev

@@ -33,7 +33,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 # --- build -------------------------------------------------------------------------------------
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTREMOR_BUILD_BENCHMARKS=ON >/dev/null
+scripts/configure.sh build -DCMAKE_BUILD_TYPE=Release -DTREMOR_BUILD_BENCHMARKS=ON
 cmake --build build -j2 --target tremor_benchmarks
 
 # --- run: one core, every engine single-threaded ------------------------------------------------

@@ -6,8 +6,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DTREMOR_FUZZ=ON \
-      -DTREMOR_FUZZ_SECONDS="${TREMOR_FUZZ_SECONDS:-20}" >/dev/null
+scripts/configure.sh build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DTREMOR_FUZZ=ON \
+      -DTREMOR_FUZZ_SECONDS="${TREMOR_FUZZ_SECONDS:-20}"
 cmake --build build-fuzz -j2
 cd build-fuzz
 ctest -j2 --output-on-failure

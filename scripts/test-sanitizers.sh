@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DTREMOR_SANITIZE=ON >/dev/null
+scripts/configure.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DTREMOR_SANITIZE=ON
 cmake --build build-asan -j2
 cd build-asan
 ctest -j2 --output-on-failure
