@@ -4,12 +4,11 @@
 # CTest suite there, the catalogue of bad inputs included (scripts/test-sanitizers.sh, build-asan/);
 # then a bounded run of each loader's fuzz harness (scripts/test-fuzz.sh, build-fuzz/).
 # The same suite on the optimised build that the tool runs is scripts/test-release.sh (build/).
-# Measured on an idle 2-core machine: the sanitized build 12 CPU-minutes (6 min) and its suite
-# 3.7 min; the Release build 9 CPU-minutes (4.5 min) and its suite 0.7 min; the fuzz build and runs
-# 2.5 min. Both suites would take about 18 minutes here, and CI's machine ran 20% slower than this
-# one, beyond its budget of 20. So CI runs the stricter one: it compiles the same sources, with
-# every response kernel, and compares its results with the committed ones, which the Release
-# build wrote.
+# Measured on an idle 2-core machine, from a fresh clone: this command takes 14 min 44 s (the
+# sanitized build about 8 min, its suite 3.5 min, the fuzz build and runs 3 min); the Release build
+# and its suite would add about 5.5 min, and CI's machine has run about 13% slower than this one,
+# beyond its budget of 20. So CI runs the stricter suite: it compiles the same sources, with every
+# response kernel, and compares its results with the committed ones, which the Release build wrote.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/test-sanitizers.sh
