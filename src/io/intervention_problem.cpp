@@ -6,6 +6,7 @@
 #include "tremor/optimise/placement_search.hpp"
 #include "tremor/response/frequency_response.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -569,6 +570,14 @@ Candidate read_candidate(const Node& node, const InterventionProblem& p, std::ma
     }
   }
   c.variables = read_kind_variables(node, c.kind, false);
+  if (c.kind == InterventionKind::viscoelastic_link) {
+    // One candidate's amounts have one unit: all its links across a DOF (N m/rad), or all between points (N/m).
+    const auto across = std::count_if(c.sites.begin(), c.sites.end(), [](const DeviceSite& s) { return s.kind == SiteKind::dof; });
+    if (across > 0 && across < static_cast<long>(c.sites.size()))
+      node.at("sites").fail("sites all across a DOF or all between two points (their amounts' units differ: N m/rad or N/m)", "both");
+    if (across > 0)
+      for (auto& v : c.variables) v.unit = v.name == "stiffness" ? "N m/rad" : "N m s/rad";
+  }
   return c;
 }
 
