@@ -84,6 +84,21 @@ double amplitude(const DesignMap& map, const Eigen::VectorXd& x, double hz) {
   return std::abs(transfer_matrix(at_w, hz)(0, 0)) * map.base().stiffness(0, 0);
 }
 
+// The optimiser on a design's objective alone, from its values, within its bounds.
+OptimiserResult optimise_objective(const DesignEvaluator& ev, const std::string& algorithm, int max_evaluations) {
+  const Design& design = ev.map().design();
+  OptimisationProblem op;
+  op.lower = design.lower_bounds();
+  op.upper = design.upper_bounds();
+  op.start = design.values();
+  op.objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g) { return ev.objective(x, g); };
+  OptimiserSpec os;
+  os.algorithm = algorithm;
+  os.relative_tolerance = 1e-14;
+  os.max_evaluations = max_evaluations;
+  return minimise(op, os);
+}
+
 }  // namespace
 
 TEST_CASE("segment lengths: the shipped models rebuild their hand Jacobian from them, other lengths are refused", "[devices]") {
@@ -304,16 +319,7 @@ TEST_CASE("Frahm: an undamped absorber tuned to the forcing frequency stills the
   spec.output_weights = Eigen::VectorXd::Ones(1);
   spec.frequencies_hz = {forcing_hz};
   const DesignEvaluator ev(map, spec);
-  OptimisationProblem op;
-  op.lower = design.lower_bounds();
-  op.upper = design.upper_bounds();
-  op.start = design.values();
-  op.objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g) { return ev.objective(x, g); };
-  OptimiserSpec os;
-  os.algorithm = "LN_BOBYQA";
-  os.relative_tolerance = 1e-14;
-  os.max_evaluations = 2000;
-  const OptimiserResult r = minimise(op, os);
+  const OptimiserResult r = optimise_objective(ev, "LN_BOBYQA", 2000);
   INFO(r.message);
   REQUIRE(usable(r.status));
   CHECK(std::abs(r.x(1) - forcing_hz) < 1e-4);
@@ -347,16 +353,7 @@ TEST_CASE("Den Hartog: the fixed points' height is sqrt(1 + 2/mu) at every dampi
   spec.output_weights = Eigen::VectorXd::Ones(1);
   spec.frequencies_hz = {gp, gq};
   const DesignEvaluator ev(map, spec);
-  OptimisationProblem op;
-  op.lower = design.lower_bounds();
-  op.upper = design.upper_bounds();
-  op.start = design.values();
-  op.objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g) { return ev.objective(x, g); };
-  OptimiserSpec os;
-  os.algorithm = "LN_BOBYQA";
-  os.relative_tolerance = 1e-14;
-  os.max_evaluations = 2000;
-  const OptimiserResult r = minimise(op, os);
+  const OptimiserResult r = optimise_objective(ev, "LN_BOBYQA", 2000);
   REQUIRE(usable(r.status));
   CHECK(std::abs(r.x(1) - f_dh) < 1e-4);
 }
@@ -384,16 +381,8 @@ TEST_CASE("exact H-infinity optimum (Nishihara & Asami 2002): the optimiser's ma
   spec.output_weights = Eigen::VectorXd::Ones(1);
   spec.frequencies_hz = frequency_grid(0.8, 1.1, 1e-4);  // both peaks, 3001 points
   const DesignEvaluator ev(map, spec);
-  OptimisationProblem op;
-  op.lower = design.lower_bounds();
-  op.upper = design.upper_bounds();
-  op.start = design.values();
-  op.objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g) { return ev.objective(x, g); };
-  OptimiserSpec os;
-  os.algorithm = "LN_NELDERMEAD";  // derivative-free: the max is not smooth where the peaks are equal
-  os.relative_tolerance = 1e-14;
-  os.max_evaluations = 3000;
-  const OptimiserResult r = minimise(op, os);
+  // Derivative-free: the max is not smooth where the two peaks are equal.
+  const OptimiserResult r = optimise_objective(ev, "LN_NELDERMEAD", 3000);
   REQUIRE(usable(r.status));
   CHECK(std::abs(r.x(1) - f_opt) < 1e-4);
   CHECK(std::abs(r.x(2) - zeta_opt) < 1e-4);
@@ -431,16 +420,7 @@ TEST_CASE("H2 optimum (Warburton 1982): the band power over a wide band finds it
     spec.frequency_weights[i + 1] += 0.5 * (f[i + 1] - f[i]);
   }
   const DesignEvaluator ev(map, spec);
-  OptimisationProblem op;
-  op.lower = design.lower_bounds();
-  op.upper = design.upper_bounds();
-  op.start = design.values();
-  op.objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g) { return ev.objective(x, g); };
-  OptimiserSpec os;
-  os.algorithm = "LD_SLSQP";
-  os.relative_tolerance = 1e-14;
-  os.max_evaluations = 500;
-  const OptimiserResult r = minimise(op, os);
+  const OptimiserResult r = optimise_objective(ev, "LD_SLSQP", 500);
   REQUIRE(usable(r.status));
   CHECK(std::abs(r.x(1) - f_opt) < 1e-4);
   CHECK(std::abs(r.x(2) - zeta_opt) < 1e-4);
@@ -460,7 +440,12 @@ TEST_CASE("problems/absorber.json: each absorber beats the plain mass at its poi
     CHECK(a["placement"] == b["placement"]);
     CHECK(a["tuning_hz"].get<double>() == Approx(b["tuning_hz"].get<double>()).epsilon(1e-6));
     CHECK(a["damping_ratio"].get<double>() == Approx(b["damping_ratio"].get<double>()).margin(1e-6));
+    const char* stroke = a["rotational"].get<bool>() ? "max_stroke_deg" : "max_stroke_mm";
+    CHECK(a[stroke].get<double>() == Approx(b[stroke].get<double>()).epsilon(1e-6));
   }
+  for (std::size_t i = 0; i < fresh["placements"].size(); ++i)
+    CHECK(fresh["placements"][i]["reduction_percent"].get<double>() ==
+          Approx(committed["placements"][i]["reduction_percent"].get<double>()).epsilon(1e-6));
   // At every point both were tried, the tuned absorber lowers the objective more than the same 30 g
   // as a plain mass, and every absorber is tuned near the tremor (within 10% of 6 Hz).
   std::map<std::string, double> reduction;

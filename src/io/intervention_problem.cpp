@@ -85,7 +85,9 @@ DesignVariable read_variable(const Node& node, const std::string& name, const st
   return v;
 }
 
-std::vector<DesignVariable> read_kind_variables(const Node& node, InterventionKind kind, bool need_value) {
+/// The amounts of `kind` in `node`; `across_dof`: a link's amounts act on an angle (N m/rad), not a
+/// distance (N/m).
+std::vector<DesignVariable> read_kind_variables(const Node& node, InterventionKind kind, bool need_value, bool across_dof = false) {
   std::vector<DesignVariable> out;
   switch (kind) {
     case InterventionKind::joint_impedance:
@@ -110,10 +112,8 @@ std::vector<DesignVariable> read_kind_variables(const Node& node, InterventionKi
       out.push_back(read_variable(node.at("damping_ratio"), "damping_ratio", "1", need_value));
       break;
     case InterventionKind::viscoelastic_link: {
-      // A link across a DOF acts on its angle; between two points on their distance.
-      const bool angular = node.find("dof").has_value();
       for (const auto& [key, unit] : std::vector<std::pair<std::string, std::string>>{
-               {"stiffness", angular ? "N m/rad" : "N/m"}, {"damping", angular ? "N m s/rad" : "N s/m"}})
+               {"stiffness", across_dof ? "N m/rad" : "N/m"}, {"damping", across_dof ? "N m s/rad" : "N s/m"}})
         if (auto v = node.find(key)) out.push_back(read_variable(*v, key, unit, need_value));
       if (out.empty()) node.fail("at least one of stiffness, damping", "none");
       break;
@@ -509,7 +509,7 @@ Intervention read_intervention(const Node& node, const InterventionProblem& p) {
       break;
     }
   }
-  iv.variables = read_kind_variables(node, kind, true);
+  iv.variables = read_kind_variables(node, kind, true, iv.site.kind == SiteKind::dof);
   return iv;
 }
 
@@ -569,15 +569,11 @@ Candidate read_candidate(const Node& node, const InterventionProblem& p, std::ma
       break;
     }
   }
-  c.variables = read_kind_variables(node, c.kind, false);
-  if (c.kind == InterventionKind::viscoelastic_link) {
-    // One candidate's amounts have one unit: all its links across a DOF (N m/rad), or all between points (N/m).
-    const auto across = std::count_if(c.sites.begin(), c.sites.end(), [](const DeviceSite& s) { return s.kind == SiteKind::dof; });
-    if (across > 0 && across < static_cast<long>(c.sites.size()))
-      node.at("sites").fail("sites all across a DOF or all between two points (their amounts' units differ: N m/rad or N/m)", "both");
-    if (across > 0)
-      for (auto& v : c.variables) v.unit = v.name == "stiffness" ? "N m/rad" : "N m s/rad";
-  }
+  // One candidate's amounts have one unit: its links all across a DOF (N m/rad), or all between points (N/m).
+  const auto across = std::count_if(c.sites.begin(), c.sites.end(), [](const DeviceSite& s) { return s.kind == SiteKind::dof; });
+  if (c.kind == InterventionKind::viscoelastic_link && across > 0 && across < static_cast<long>(c.sites.size()))
+    node.at("sites").fail("sites all across a DOF or all between two points (their amounts' units differ: N m/rad or N/m)", "both");
+  c.variables = read_kind_variables(node, c.kind, false, across > 0);
   return c;
 }
 
