@@ -4,6 +4,10 @@ lab parameter sets) into the project's limb-model files under problems/models/.
 
 Usage: scripts/convert_reference_models.py PATH/TO/limb-parameters.json [OUT_DIR]
 
+The lab's four postures also get the reflex loop of its closed-loop model, from
+feedback-parameters.json beside limb-parameters.json (its muscle order must be the models'); the
+loop is left open and its scales at zero: a problem closes it and sets them.
+
 Run once when the reference data change; the converted files are committed, each with its
 provenance, so the tool itself never needs the reference file. corie2019_default.json then needs
 its derived hand Jacobian again: run the `tremor derive-jacobian` command quoted in that file's
@@ -36,6 +40,25 @@ def model(name, provenance, ref, q, I, D, K, M, jac=None, jac_prov=None):
     return out
 
 
+def feedback_block(ref, path):
+    fb = json.loads(path.read_text())
+    if fb["muscles"] != [m["name"] for m in ref["muscles"]]:
+        sys.exit(f"{path}: muscle order differs from the limb parameters'")
+    return {
+        "provenance": fb["about"] + " Tendon-organ gain: " + fb["gto_gain_source"] + ".",
+        "spindle_gains": fb["spindle_gains"],
+        "derivative_to_proportional": fb["derivative_to_proportional"],
+        "efferent_ms": fb["efferent_ms"],
+        "afferent_ms": fb["afferent_ms"],
+        "central_delay_ms": fb["central_delay_s"] * 1000.0,
+        "gto_gain_numerator": fb["gto_gain_numerator"],
+        "gto_extra_delay_ms": fb["gto_extra_delay_s"] * 1000.0,
+        "notes": "Scaling used by the source's scripts: kP = m c_max, m in 0, 0.25, 0.5, 0.75, with c_max = "
+                 + repr(fb["published_scaling"]["c_max_in_repository"])
+                 + " (posture 1, described as the largest stable scaling; procedure not documented).",
+    }
+
+
 def main():
     ref_path = Path(sys.argv[1])
     out_dir = Path(sys.argv[2]) if len(sys.argv) > 2 else Path(__file__).resolve().parent.parent / "problems" / "models"
@@ -51,12 +74,14 @@ def main():
         common + pd["what"] + " Source: " + pd["source"] + ".",
         ref, pd["q_rad"], pd["I"], pd["D"], pd["K"], pd["M"])
     lab = sets["lab_4_postures"]
+    feedback = feedback_block(ref, ref_path.parent / "feedback-parameters.json")
     for i in range(1, 5):
         p = lab["postures"][f"posture_{i}"]
         files[f"lab_posture_{i}"] = model(
             f"lab_posture_{i}",
             common + f"Lab posture {i} of 4. " + lab["what"] + " Source: " + lab["source"] + ".",
             ref, p.get("q_rad"), p["I"], lab["D"], lab["K"], p["M"])
+        files[f"lab_posture_{i}"]["feedback"] = feedback
     avg = sets["average_7_postures"]
     for i in range(1, 8):
         p = avg["postures"][f"P{i}"]

@@ -102,7 +102,7 @@ TEST_CASE("sweep and ResponseWorkspace agree with transfer_matrix; names of each
   CHECK(input_names(m, Submodel::impedance) == m.dof_names);
   CHECK(input_names(m, Submodel::force) == m.muscle_names());
   CHECK(test::message_of<std::invalid_argument>([] { (void)parse_submodel("muscle"); }) ==
-        "unknown submodel 'muscle' (expected full, excitation, geometry, impedance or force)");
+        "unknown submodel 'muscle' (expected full, excitation, geometry, impedance, force, loop or sensitivity)");
   // After an evaluation the workspace offers the factorisation of Z(w).
   ResponseWorkspace ws(m);
   Eigen::MatrixXcd out;

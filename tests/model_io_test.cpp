@@ -187,7 +187,7 @@ TEST_CASE("model files: format tag, unknown keys", "[io]") {
   CHECK(refusal(with("/inertia", 1)) ==
         "m.json: /inertia: expected one of the keys format, name, provenance, dofs, muscles, t1_s, t2_s, moment_arm_m, "
         "inertia_kg_m2, damping_N_m_s_per_rad, stiffness_N_m_per_rad, posture_rad, hand_jacobian, "
-        "hand_jacobian_provenance, segment_lengths_m, notes, found unknown key 'inertia'");
+        "hand_jacobian_provenance, segment_lengths_m, feedback, notes, found unknown key 'inertia'");
   CHECK(refusal(with("/muscles/0/peak_force", 1)) ==
         "m.json: /muscles/0/peak_force: expected one of the keys name, t1_s, t2_s, peak_force_N, meaning, "
         "found unknown key 'peak_force'");

@@ -16,11 +16,39 @@ using io_detail::Node;
 
 constexpr const char* model_format = "tremor-limb-model/1";
 
+ReflexFeedback read_feedback(const Node& node, Eigen::Index m) {
+  node.expect_object();
+  node.allow_only({"provenance", "spindle_gains", "derivative_to_proportional", "efferent_ms", "afferent_ms", "central_delay_ms",
+                   "gto_gain_numerator", "gto_extra_delay_ms", "loop", "spindle_scale", "tendon_organ_scale", "command_at", "notes"});
+  ReflexFeedback f;
+  if (auto p = node.find("provenance")) f.provenance = p->string();
+  f.spindle_gains = node.at("spindle_gains").matrix(m, m);
+  f.derivative_to_proportional = node.at("derivative_to_proportional").non_negative_number();
+  f.efferent_s = node.at("efferent_ms").vector(m) / 1000.0;
+  f.afferent_s = node.at("afferent_ms").vector(m) / 1000.0;
+  f.central_delay_s = node.find("central_delay_ms") ? node.at("central_delay_ms").non_negative_number() / 1000.0 : 0.0;
+  f.gto_gain_numerator = node.at("gto_gain_numerator").non_negative_number();
+  f.gto_extra_delay_s = node.find("gto_extra_delay_ms") ? node.at("gto_extra_delay_ms").non_negative_number() / 1000.0 : 0.0;
+  if (auto l = node.find("loop")) {
+    const std::string loop = l->string();
+    if (loop != "open" && loop != "closed") l->fail("\"open\" or \"closed\"");
+    f.closed = loop == "closed";
+  }
+  if (auto k = node.find("spindle_scale")) f.spindle_scale = k->non_negative_number();
+  if (auto g = node.find("tendon_organ_scale")) f.gto_scale = g->non_negative_number();
+  if (auto c = node.find("command_at")) {
+    const std::string at = c->string();
+    if (at != "muscle" && at != "spinal_cord") c->fail("\"muscle\" or \"spinal_cord\"");
+    f.command = at == "muscle" ? CommandEntry::muscle : CommandEntry::spinal_cord;
+  }
+  return f;
+}
+
 LimbModel read_model(const Node& root) {
   root.expect_object();
   root.allow_only({"format", "name", "provenance", "dofs", "muscles", "t1_s", "t2_s", "moment_arm_m",
                    "inertia_kg_m2", "damping_N_m_s_per_rad", "stiffness_N_m_per_rad", "posture_rad",
-                   "hand_jacobian", "hand_jacobian_provenance", "segment_lengths_m", "notes"});
+                   "hand_jacobian", "hand_jacobian_provenance", "segment_lengths_m", "feedback", "notes"});
   const Node format = root.at("format");
   if (format.string() != model_format) format.fail("\"" + std::string(model_format) + "\"");
   LimbModel model;
@@ -60,6 +88,7 @@ LimbModel read_model(const Node& root) {
     l.wrist_to_hand_m = sl->at("wrist_to_hand").positive_number();
     model.segment_lengths = l;
   }
+  if (auto fb = root.find("feedback")) model.feedback = read_feedback(*fb, m);
   return model;
 }
 
@@ -118,6 +147,28 @@ std::string model_to_json(const LimbModel& model) {
     j["segment_lengths_m"] = {{"upper_arm", model.segment_lengths->upper_arm_m},
                               {"forearm", model.segment_lengths->forearm_m},
                               {"wrist_to_hand", model.segment_lengths->wrist_to_hand_m}};
+  if (model.feedback) {
+    const ReflexFeedback& f = *model.feedback;
+    auto ms = [](const Eigen::VectorXd& s) {
+      std::vector<double> out;
+      for (Eigen::Index k = 0; k < s.size(); ++k) out.push_back(1000.0 * s(k));
+      return out;
+    };
+    nlohmann::ordered_json fb;
+    fb["provenance"] = f.provenance;
+    fb["spindle_gains"] = matrix(f.spindle_gains);
+    fb["derivative_to_proportional"] = f.derivative_to_proportional;
+    fb["efferent_ms"] = ms(f.efferent_s);
+    fb["afferent_ms"] = ms(f.afferent_s);
+    fb["central_delay_ms"] = 1000.0 * f.central_delay_s;
+    fb["gto_gain_numerator"] = f.gto_gain_numerator;
+    fb["gto_extra_delay_ms"] = 1000.0 * f.gto_extra_delay_s;
+    fb["loop"] = f.closed ? "closed" : "open";
+    fb["spindle_scale"] = f.spindle_scale;
+    fb["tendon_organ_scale"] = f.gto_scale;
+    fb["command_at"] = f.command == CommandEntry::muscle ? "muscle" : "spinal_cord";
+    j["feedback"] = fb;
+  }
   return j.dump(2) + "\n";
 }
 

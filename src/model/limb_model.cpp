@@ -53,6 +53,29 @@ void check_symmetric(const Eigen::MatrixXd& a, const std::string& pointer, doubl
                          number(a(i, j)));
 }
 
+void check_feedback(const ReflexFeedback& f, Eigen::Index m) {
+  check_shape(f.spindle_gains, m, m, "/feedback/spindle_gains", "a muscle x muscle matrix");
+  check_finite(f.spindle_gains, "/feedback/spindle_gains");
+  auto delays = [m](const Eigen::VectorXd& v, const std::string& pointer) {
+    if (v.size() != m)
+      throw ModelError(pointer, "one delay per muscle (" + std::to_string(m) + ")", std::to_string(v.size()) + " delays");
+    for (Eigen::Index k = 0; k < m; ++k)
+      if (!(std::isfinite(v(k)) && v(k) >= 0))
+        throw ModelError(pointer + "/" + std::to_string(k), "a non-negative delay (ms)", number(1000.0 * v(k)));
+  };
+  delays(f.efferent_s, "/feedback/efferent_ms");
+  delays(f.afferent_s, "/feedback/afferent_ms");
+  struct Scalar { double value; const char* pointer; const char* what; };
+  const Scalar scalars[] = {{f.derivative_to_proportional, "/feedback/derivative_to_proportional", "a non-negative ratio kD / kP (s)"},
+                            {1000.0 * f.central_delay_s, "/feedback/central_delay_ms", "a non-negative delay (ms)"},
+                            {f.gto_gain_numerator, "/feedback/gto_gain_numerator", "a non-negative gain"},
+                            {1000.0 * f.gto_extra_delay_s, "/feedback/gto_extra_delay_ms", "a non-negative delay (ms)"},
+                            {f.spindle_scale, "/feedback/spindle_scale", "a non-negative spindle gain scale kP"},
+                            {f.gto_scale, "/feedback/tendon_organ_scale", "a non-negative tendon-organ scale"}};
+  for (const Scalar& s : scalars)
+    if (!(std::isfinite(s.value) && s.value >= 0)) throw ModelError(s.pointer, s.what, number(s.value));
+}
+
 }  // namespace
 
 ModelError::ModelError(std::string pointer, std::string expected, std::string found)
@@ -200,6 +223,7 @@ void validate(const LimbModel& model, const ValidationOptions& options) {
     check_finite(*model.hand_jacobian, "/hand_jacobian");
   }
   if (model.segment_lengths) check_segment_lengths(model);
+  if (model.feedback) check_feedback(*model.feedback, m);
 }
 
 }  // namespace tremor

@@ -1,6 +1,7 @@
 #include "tremor/response/frequency_response.hpp"
 
 #include "tremor/model/defaults.hpp"
+#include "tremor/response/reflex_loop.hpp"
 #include "tremor/response/response_batch.hpp"
 
 #include "response_kernel.hpp"
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -21,7 +23,10 @@ Submodel parse_submodel(const std::string& name) {
   if (name == "geometry") return Submodel::geometry;
   if (name == "impedance") return Submodel::impedance;
   if (name == "force") return Submodel::force;
-  throw std::invalid_argument("unknown submodel '" + name + "' (expected full, excitation, geometry, impedance or force)");
+  if (name == "loop") return Submodel::loop;
+  if (name == "sensitivity") return Submodel::sensitivity;
+  throw std::invalid_argument("unknown submodel '" + name +
+                              "' (expected full, excitation, geometry, impedance, force, loop or sensitivity)");
 }
 
 std::string to_string(Submodel submodel) {
@@ -31,6 +36,8 @@ std::string to_string(Submodel submodel) {
     case Submodel::geometry: return "geometry";
     case Submodel::impedance: return "impedance";
     case Submodel::force: return "force";
+    case Submodel::loop: return "loop";
+    case Submodel::sensitivity: return "sensitivity";
   }
   return "?";
 }
@@ -40,7 +47,8 @@ std::vector<std::string> output_names(const LimbModel& model, Submodel submodel)
 }
 
 std::vector<std::string> input_names(const LimbModel& model, Submodel submodel) {
-  return submodel == Submodel::impedance ? model.dof_names : model.muscle_names();
+  const bool at_dof = submodel == Submodel::impedance || submodel == Submodel::loop || submodel == Submodel::sensitivity;
+  return at_dof ? model.dof_names : model.muscle_names();
 }
 
 namespace {
@@ -60,12 +68,14 @@ Eigen::VectorXcd excitation_gains(const LimbModel& model, double omega) {
     const Muscle& mu = model.muscles[static_cast<std::size_t>(k)];
     g(k) = mu.peak_force_n / activation_lags(mu, omega);
   }
+  if (model.closed_loop()) g = g.cwiseProduct(reflex_terms(model, omega).command_factor);
   return g;
 }
 
 Eigen::VectorXcd activation_dynamics(const LimbModel& model, double omega) {
   Eigen::VectorXcd h(model.muscle_count());
   for (Eigen::Index k = 0; k < h.size(); ++k) h(k) = 1.0 / activation_lags(model.muscles[static_cast<std::size_t>(k)], omega);
+  if (model.closed_loop()) h = h.cwiseProduct(reflex_terms(model, omega).command_factor);
   return h;
 }
 
@@ -183,6 +193,21 @@ struct ResponseWorkspace::Impl {
   Eigen::PartialPivLU<Eigen::MatrixXcd> lu;
   bool lu_current = false;
 
+  /// A closed-loop model: the reflexes' Zr(jw) is written into the layout's K and D (its real
+  /// part added to K, its imaginary part over w to D) before each evaluation, and G1's columns
+  /// take the command factor c_k (reflex_loop.hpp).
+  struct Reflex {
+    ReflexFeedback feedback;
+    std::vector<Muscle> muscles;
+    Eigen::MatrixXd stiffness, damping;  ///< the limb's own K and D
+    Eigen::MatrixXd moment_arm;          ///< M, n x m
+    Eigen::MatrixXd stretch_map;         ///< S M^T, m x n
+    Eigen::VectorXd peak_force;
+  };
+  std::optional<Reflex> reflex;
+  void close_loop(double omega);
+  Eigen::VectorXcd command_factor;  ///< c_k at the last closed-loop evaluation
+
   void lay_out(const LimbModel& model);
   void evaluate(double omega, RightHandSide rhs, Eigen::MatrixXcd& out);
   /// K(i, j), I(i, j) or D(i, j) (part 0, 1, 2) as laid out.
@@ -232,12 +257,43 @@ void ResponseWorkspace::Impl::lay_out(const LimbModel& model) {
   z_columns_order.clear();
   pivot_inverse.assign(2 * row_count, 0.0);
   gains.setZero(m);
+  reflex.reset();
+  if (model.closed_loop()) {
+    Reflex r;
+    r.feedback = *model.feedback;
+    r.muscles = model.muscles;
+    r.stiffness = model.stiffness;
+    r.damping = model.damping;
+    r.moment_arm = model.moment_arm_m;
+    r.stretch_map = spindle_stretch_map(model);
+    r.peak_force = model.peak_forces_n();
+    reflex = std::move(r);
+  }
   pivot_order_known = false;
   factorised = false;
   lu_current = false;
 }
 
+void ResponseWorkspace::Impl::close_loop(double omega) {
+  const Reflex& r = *reflex;
+  const ReflexTerms t = reflex_terms(r.feedback, r.muscles, omega, r.feedback.spindle_scale);
+  command_factor = t.command_factor;
+  const Eigen::VectorXcd scale = r.peak_force.cast<Complex>().cwiseProduct(t.spindle_per_force);
+  const Eigen::MatrixXcd zr = r.moment_arm.cast<Complex>() * scale.asDiagonal() * r.stretch_map.cast<Complex>();
+  const std::size_t zb = blocks_for(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const std::size_t row = 3 * static_cast<std::size_t>(i) * zb;
+      z_source_rows[8 * row + static_cast<std::size_t>(j)] = r.stiffness(i, j) + zr(i, j).real();
+      // At w = 0 every factor of Zr is real (no phase), and D keeps its own value.
+      z_source_rows[8 * (row + 2 * zb) + static_cast<std::size_t>(j)] =
+          r.damping(i, j) + (omega != 0.0 ? zr(i, j).imag() / omega : 0.0);
+    }
+  z_columns_order.clear();  // the column layout is rebuilt from the rows below
+}
+
 void ResponseWorkspace::Impl::evaluate(double omega, RightHandSide rhs, Eigen::MatrixXcd& out) {
+  if (reflex) close_loop(omega);
   const Eigen::Index columns = rhs == RightHandSide::identity ? n : m;
   const std::size_t zb = blocks_for(n), bb = blocks_for(columns);
   row_blocks = zb + std::max<std::size_t>(bb, 2);  // the small kernel's rows hold 16 columns of B
@@ -280,6 +336,11 @@ void ResponseWorkspace::Impl::evaluate(double omega, RightHandSide rhs, Eigen::M
   a.pivot_inverse = pivot_inverse.data();
   a.out = out.data();
   kernels().evaluate(a, pivot_order_known);
+  if (reflex && apply_gains)
+    for (Eigen::Index k = 0; k < m; ++k) {
+      out.col(k) *= command_factor(k);
+      gains(k) *= command_factor(k);
+    }
 
   pivot_order_known = true;
   omega_rad_s = omega;
@@ -323,38 +384,72 @@ void ResponseWorkspace::impedance(double omega, Eigen::MatrixXcd& out) { impl_->
 
 const Eigen::VectorXcd& ResponseWorkspace::last_excitation_gains() const { return impl_->gains; }
 
-void ResponseWorkspace::solve(const Eigen::MatrixXcd& rhs, Eigen::MatrixXcd& out) const {
-  const Impl& s = *impl_;
-  if (!s.factorised) throw std::logic_error("ResponseWorkspace::solve before full(), force() or impedance()");
-  const Eigen::Index n = s.n;
-  if (rhs.rows() != n) throw std::logic_error("ResponseWorkspace::solve: the right-hand side needs one row per DOF");
-  const std::size_t row_doubles = 8 * s.row_blocks;
-  const auto step = [](Eigen::Index k) { return static_cast<std::size_t>(k); };
-  // U(k, j), L(k, j) and 1 / U(k, k) of step k, from the storage row of step k.
-  const auto u = [&](Eigen::Index k, Eigen::Index j) {
+namespace {
+
+// The factors of the last evaluation as the kernel left them: P Z = L U.
+struct Factors {
+  const ResponseWorkspace::Impl& s;
+  std::size_t row_doubles;
+  static std::size_t step(Eigen::Index k) { return static_cast<std::size_t>(k); }
+  Complex u(Eigen::Index k, Eigen::Index j) const {
     const std::size_t at = s.upper_by_columns ? 2 * step(j) * row_doubles + step(k)
                                               : 2 * static_cast<std::size_t>(s.storage_rows[step(k)]) * row_doubles + step(j);
     return Complex(s.rows[at], s.rows[at + row_doubles]);
-  };
-  const auto l = [&](Eigen::Index k, Eigen::Index j) {  // step j's multiplier of step k's row
+  }
+  Complex l(Eigen::Index k, Eigen::Index j) const {  // step j's multiplier of step k's row
     const std::size_t at = 2 * step(j) * s.lower_stride + static_cast<std::size_t>(s.storage_rows[step(k)]);
     return Complex(s.lower[at], s.lower[at + s.lower_stride]);
-  };
-  const auto inverse = [&](Eigen::Index k) { return Complex(s.pivot_inverse[2 * step(k)], s.pivot_inverse[2 * step(k) + 1]); };
+  }
+  Complex inverse(Eigen::Index k) const { return Complex(s.pivot_inverse[2 * step(k)], s.pivot_inverse[2 * step(k) + 1]); }
+  Eigen::Index pivot(Eigen::Index k) const { return s.pivot_rows[step(k)]; }
+};
+
+}  // namespace
+
+const ResponseWorkspace::Impl& ResponseWorkspace::factorised_impl(const Eigen::MatrixXcd& rhs, const char* who) const {
+  const Impl& s = *impl_;
+  if (!s.factorised) throw std::logic_error(std::string("ResponseWorkspace::") + who + " before full(), force() or impedance()");
+  if (rhs.rows() != s.n) throw std::logic_error(std::string("ResponseWorkspace::") + who + ": the right-hand side needs one row per DOF");
+  return s;
+}
+
+void ResponseWorkspace::solve(const Eigen::MatrixXcd& rhs, Eigen::MatrixXcd& out) const {
+  const Factors f{factorised_impl(rhs, "solve"), 8 * impl_->row_blocks};
+  const Eigen::Index n = impl_->n;
   Eigen::MatrixXcd x(n, rhs.cols());  // rhs and out may be the same matrix
   for (Eigen::Index c = 0; c < rhs.cols(); ++c) {
     // L y = P b ...
     for (Eigen::Index k = 0; k < n; ++k) {
-      Complex y = rhs(s.pivot_rows[step(k)], c);
-      for (Eigen::Index j = 0; j < k; ++j) y -= l(k, j) * x(j, c);
+      Complex y = rhs(f.pivot(k), c);
+      for (Eigen::Index j = 0; j < k; ++j) y -= f.l(k, j) * x(j, c);
       x(k, c) = y;
     }
     // ... then U x = y.
     for (Eigen::Index k = n - 1; k >= 0; --k) {
       Complex sum = x(k, c);
-      for (Eigen::Index j = k + 1; j < n; ++j) sum -= u(k, j) * x(j, c);
-      x(k, c) = sum * inverse(k);
+      for (Eigen::Index j = k + 1; j < n; ++j) sum -= f.u(k, j) * x(j, c);
+      x(k, c) = sum * f.inverse(k);
     }
+  }
+  out = std::move(x);
+}
+
+void ResponseWorkspace::solve_transposed(const Eigen::MatrixXcd& rhs, Eigen::MatrixXcd& out) const {
+  const Factors f{factorised_impl(rhs, "solve_transposed"), 8 * impl_->row_blocks};
+  const Eigen::Index n = impl_->n;
+  Eigen::MatrixXcd v(n, rhs.cols()), x(n, rhs.cols());
+  for (Eigen::Index c = 0; c < rhs.cols(); ++c) {
+    // Z^T = U^T L^T P: U^T v = b ...
+    for (Eigen::Index k = 0; k < n; ++k) {
+      Complex sum = rhs(k, c);
+      for (Eigen::Index j = 0; j < k; ++j) sum -= f.u(j, k) * v(j, c);
+      v(k, c) = sum * f.inverse(k);
+    }
+    // ... L^T w = v (in v) ...
+    for (Eigen::Index k = n - 1; k >= 0; --k)
+      for (Eigen::Index j = k + 1; j < n; ++j) v(k, c) -= f.l(j, k) * v(j, c);
+    // ... x = P^T w.
+    for (Eigen::Index k = 0; k < n; ++k) x(f.pivot(k), c) = v(k, c);
   }
   out = std::move(x);
 }
@@ -383,6 +478,8 @@ Eigen::MatrixXcd transfer_matrix(const LimbModel& model, double frequency_hz, Su
     case Submodel::impedance: ResponseWorkspace(model).impedance(w, out); return out;
     case Submodel::force: ResponseWorkspace(model).force(w, out); return out;
     case Submodel::full: ResponseWorkspace(model).full(w, out); return out;
+    case Submodel::loop: return loop_transfer(model, w);
+    case Submodel::sensitivity: return loop_sensitivity(model, w);
   }
   return out;
 }
@@ -408,6 +505,8 @@ FrequencySweep sweep(const LimbModel& model, const std::vector<double>& frequenc
       case Submodel::impedance: ws.impedance(w, s.values[f]); break;
       case Submodel::excitation: s.values[f] = excitation_gains(model, w).asDiagonal(); break;
       case Submodel::geometry: s.values[f] = model.moment_arm_m.cast<Complex>(); break;
+      case Submodel::loop: s.values[f] = loop_transfer(model, w); break;
+      case Submodel::sensitivity: s.values[f] = loop_sensitivity(model, w); break;
     }
   }
   return s;

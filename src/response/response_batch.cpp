@@ -81,6 +81,7 @@ struct ResponseBatch::Storage {
   ResponseWorkspace pivoting;  // lanes that need a row exchange, and models too large to batch
   int n = 0, m = 0;
   bool symmetric = false;
+  bool closed_loop = false;  // the reflexes' Zr(jw) is added per frequency by the workspace
   AlignedDoubles stiffness, inertia, damping, moment_arm, t1, t2, peak_force;
   AlignedDoubles omega, z, gains, solution, spare;  // spare: G of padding lanes, discarded
   explicit Storage(const LimbModel& from) : pivoting(from) {}
@@ -90,6 +91,7 @@ ResponseBatch::ResponseBatch(const LimbModel& model) : storage_(std::make_unique
   Storage& s = *storage_;
   s.n = static_cast<int>(model.dof_count());
   s.m = static_cast<int>(model.muscle_count());
+  s.closed_loop = model.closed_loop();
   // Validation allows a small asymmetry; only an exactly symmetric Z takes the symmetric sweep.
   s.symmetric = model.stiffness == model.stiffness.transpose() && model.inertia == model.inertia.transpose() &&
                 model.damping == model.damping.transpose();
@@ -131,7 +133,7 @@ void ResponseBatch::full(const double* omegas, std::size_t count, Eigen::MatrixX
   pivoted_points_ = 0;
   for (std::size_t f = 0; f < count; ++f)
     if (out[f].rows() != s.n || out[f].cols() != s.m) out[f].resize(s.n, s.m);
-  if (s.n > max_batched_dofs || s.n == 0 || s.m == 0) {
+  if (s.closed_loop || s.n > max_batched_dofs || s.n == 0 || s.m == 0) {
     for (std::size_t f = 0; f < count; ++f) s.pivoting.full(omegas[f], out[f]);
     return;
   }

@@ -51,6 +51,37 @@ struct Muscle {
   double peak_force_n = 0.0;  ///< C_k: gain from activity (a.u.) to force (N)
 };
 
+/// Where the command (the tremorogenic input) enters a closed loop: at the muscle, after the
+/// efferent delay (so that with no feedback the closed loop is the open-loop model exactly), or
+/// at the spinal cord, before it (the source's structure: each muscle's column then carries the
+/// extra factor exp(-j w efferent_delay_k), a phase that changes no single pair's magnitude).
+enum class CommandEntry { muscle, spinal_cord };
+
+/// The reflex loop of the lab's closed-loop model (Syndergaard, Free, Farina & Charles 2025, PLOS
+/// Comput Biol 21(6):e1013183). With u_k the drive of muscle k, f_k its force and q = Z^-1 M f:
+///   f_k = C_k / ((1 + s t1)(1 + s t2)) exp(-s te_k) u_k            (efferent path)
+///   u_k -= g (gamma / C_k) exp(-s (ta_k + t_gto)) f_k              (tendon organs, per muscle)
+///   u_i += (kP + kD s) exp(-s ta_i) sum_j S_ij (-M^T q)_j          (spindles, kD = r kP)
+/// with te_k = efferent_k + central / 2, ta_k = afferent_k + central / 2. Sizes: m muscles.
+struct ReflexFeedback {
+  Eigen::MatrixXd spindle_gains;     ///< S, m x m: row i the drive changed, column j the stretch sensed (a.u. per m)
+  double derivative_to_proportional = 0.1;  ///< r = kD / kP (s)
+  Eigen::VectorXd efferent_s;        ///< m efferent conduction delays (s), without the central share
+  Eigen::VectorXd afferent_s;        ///< m afferent conduction delays (s), without the central share
+  double central_delay_s = 0.0;      ///< split equally between the efferent and afferent paths
+  double gto_gain_numerator = 1.27;  ///< gamma: the tendon-organ gain is gamma / C_k (a.u. per N)
+  double gto_extra_delay_s = 0.0;    ///< t_gto, added to the afferent delay of the tendon-organ path
+  std::string provenance;
+  // The loop's state, which a problem sets (a model file may carry it too):
+  bool closed = false;               ///< whether responses close the loop (false: the open-loop model)
+  double spindle_scale = 0.0;        ///< kP (a.u. per a.u. of S)
+  double gto_scale = 0.0;            ///< g: 0 tendon organs off, 1 on
+  CommandEntry command = CommandEntry::muscle;
+
+  double efferent_delay_s(Eigen::Index k) const { return efferent_s(k) + 0.5 * central_delay_s; }
+  double afferent_delay_s(Eigen::Index k) const { return afferent_s(k) + 0.5 * central_delay_s; }
+};
+
 /// A limb model in one posture. Sizes: n = dof_names.size(), m = muscles.size().
 struct LimbModel {
   std::string name;
@@ -69,6 +100,11 @@ struct LimbModel {
   /// attached anywhere (attachment_jacobian()); validate() checks that they reproduce the hand
   /// Jacobian's linear rows.
   std::optional<UpperLimbLengths> segment_lengths;
+  /// The reflex loop, when known; its `closed` decides whether responses are open- or closed-loop.
+  std::optional<ReflexFeedback> feedback;
+
+  /// Whether responses of this model close the reflex loop.
+  bool closed_loop() const { return feedback && feedback->closed; }
 
   Eigen::Index dof_count() const { return static_cast<Eigen::Index>(dof_names.size()); }
   Eigen::Index muscle_count() const { return static_cast<Eigen::Index>(muscles.size()); }

@@ -27,7 +27,11 @@ using Complex = std::complex<double>;
 ///  geometry    force (N) -> torque (N m), n x m, real, frequency-independent (G2 = M)
 ///  impedance   torque (N m) -> displacement (rad), n x n             (G3, Davidson & Charles 2017)
 ///  force       force (N) -> displacement (rad), n x m                (G3 G2)
-enum class Submodel { full, excitation, geometry, impedance, force };
+///  loop        the reflex loop transfer L = Z^-1 Zr at the DOF, n x n (a model with feedback)
+///  sensitivity (I + L)^-1, n x n: the share of a disturbance the reflexes leave (with feedback)
+/// In closed loop (LimbModel::closed_loop()) full, excitation, impedance and force are the
+/// closed-loop G, G1_cl = diag(C h c), G3_cl = (Z + Zr)^-1 and G3_cl M (reflex_loop.hpp).
+enum class Submodel { full, excitation, geometry, impedance, force, loop, sensitivity };
 
 Submodel parse_submodel(const std::string& name);  ///< throws std::invalid_argument
 std::string to_string(Submodel submodel);
@@ -55,6 +59,10 @@ Eigen::MatrixXcd dynamic_stiffness(const LimbModel& model, double omega_rad_s);
 /// the model may be modified or destroyed afterwards without affecting it. A changed model is
 /// not noticed: bind() it again (which reuses the storage when the sizes are unchanged, as for a
 /// loop over designs of one base model).
+///
+/// A closed-loop model (LimbModel::closed_loop(), reflex_loop.hpp) is bound with its reflexes:
+/// every evaluation adds their dynamic stiffness Zr(jw) to Z and full() scales G1 by the command
+/// factor, so that full(), force() and impedance() are the closed-loop G, G3_cl M and G3_cl.
 ///
 /// After full(), force() or impedance(), solve() reuses the factorisation of Z(w) for further
 /// right-hand sides (the derivative dG = -Z^-1 dZ G of the objectives layer needs it).
@@ -91,6 +99,9 @@ class ResponseWorkspace {
   /// Z(w) X = rhs (n x any) by the factorisation of the last full(), force() or impedance(), into
   /// `out`. Throws std::logic_error before the first of those calls or if rhs has not n rows.
   void solve(const Eigen::MatrixXcd& rhs, Eigen::MatrixXcd& out) const;
+  /// Z(w)^T X = rhs by the same factorisation (the adjoint of a closed loop, whose Z is not
+  /// symmetric). Throws like solve().
+  void solve_transposed(const Eigen::MatrixXcd& rhs, Eigen::MatrixXcd& out) const;
 
   /// Eigen's factorisation of the same Z(w), for code written against PartialPivLU. It is computed
   /// on the first call after each evaluation, a second factorisation: prefer solve().
@@ -99,9 +110,11 @@ class ResponseWorkspace {
   /// leave it as it was.
   const Eigen::VectorXcd& last_excitation_gains() const;
 
- private:
-  /// The kernel's layout of the bound model and the last evaluation (src/response/).
+ /// The kernel's layout of the bound model and the last evaluation (src/response/).
   struct Impl;
+
+ private:
+  const Impl& factorised_impl(const Eigen::MatrixXcd& rhs, const char* who) const;
   std::unique_ptr<Impl> impl_;
 };
 
