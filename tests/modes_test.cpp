@@ -42,7 +42,11 @@ std::vector<double> real_roots(const Poly& a) {
   Eigen::MatrixXd comp = Eigen::MatrixXd::Zero(n, n);
   for (Eigen::Index i = 1; i < n; ++i) comp(i, i - 1) = 1.0;
   for (Eigen::Index i = 0; i < n; ++i) comp(i, n - 1) = -a[static_cast<std::size_t>(i)] / a.back();
-  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(comp, false).eigenvalues();
+  // A row-major copy: the tests compile at -O0, and an EigenSolver<MatrixXd> instantiated here
+  // would be the one the linker keeps for the libraries too (the same inline template), slowing
+  // their eigenvalue solves (the reflex loop's Pade margins) about fortyfold.
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::VectorXcd ev = Eigen::EigenSolver<RowMajor>(RowMajor(comp), false).eigenvalues();
   std::vector<double> out;
   const Poly da = derivative(a);
   for (Eigen::Index i = 0; i < n; ++i) {
