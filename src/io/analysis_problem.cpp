@@ -200,7 +200,7 @@ AnalysisProblem load_analysis_problem(const std::string& path) {
   const nlohmann::json doc = io_detail::read_json_file(path);
   const Node root(doc, path, "");
   root.expect_object();
-  root.allow_only({"format", "name", "description", "model", "input", "band_hz", "reference_frequency_hz", "analyses",
+  root.allow_only({"format", "name", "description", "model", "loop", "reflex", "input", "band_hz", "reference_frequency_hz", "analyses",
                    "distal_dofs", "forearm_muscles", "time_domain", "impulse", "sensitivity", "notes"});
   const Node format = root.at("format");
   if (format.string() != "tremor-analysis-problem/1") format.fail("\"tremor-analysis-problem/1\"");
@@ -212,6 +212,7 @@ AnalysisProblem load_analysis_problem(const std::string& path) {
   p.model_path = resolve(path, root.at("model").string());
   p.model = load_model(p.model_path);
   p.input_files = {p.path, p.model_path};
+  p.loop = io_detail::read_loop(root, p.model, p.model_path);
   if (auto in = root.find("input")) o.input = read_input_kind(*in);
   if (o.input == Submodel::impedance) o.time_domain_input = p.model.dof_names.back();
   if (auto b = root.find("band_hz")) read_band(*b, o);

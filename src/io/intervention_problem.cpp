@@ -386,7 +386,7 @@ TremorObjectiveSpec read_objective(const Node& node, const LimbModel& model) {
 }
 
 ConstraintSpec read_constraints(const Node& node) {
-  node.allow_only({"voluntary", "max_added_mass_kg", "max_weakness_N", "max_stroke_mm", "max_stroke_deg", "tolerance"});
+  node.allow_only({"voluntary", "max_added_mass_kg", "max_weakness_N", "max_stroke_mm", "max_stroke_deg", "min_reflex_margin", "tolerance"});
   ConstraintSpec c;
   if (auto t = node.find("tolerance")) c.tolerance = t->positive_number();
   if (auto v = node.find("voluntary")) {
@@ -403,6 +403,10 @@ ConstraintSpec read_constraints(const Node& node) {
   if (auto w = node.find("max_weakness_N")) c.max_weakness_n = w->non_negative_number();
   if (auto st = node.find("max_stroke_mm")) c.max_stroke_mm = st->non_negative_number();
   if (auto st = node.find("max_stroke_deg")) c.max_stroke_deg = st->non_negative_number();
+  if (auto mr = node.find("min_reflex_margin")) {
+    c.min_reflex_margin = mr->number();
+    if (!(*c.min_reflex_margin >= 1 && std::isfinite(*c.min_reflex_margin))) mr->fail("a factor of at least 1 on the spindle scale kP");
+  }
   return c;
 }
 
@@ -658,8 +662,8 @@ InterventionProblem load_intervention_problem(const std::string& path) {
   const nlohmann::json doc = io_detail::read_json_file(path);
   const Node root(doc, path, "");
   root.expect_object();
-  root.allow_only({"format", "name", "description", "model", "postures", "objective", "constraints", "interventions", "candidates",
-                   "search", "sweep", "report_band_hz", "notes", "reference_answer"});
+  root.allow_only({"format", "name", "description", "model", "loop", "reflex", "postures", "objective", "constraints", "interventions",
+                   "candidates", "search", "sweep", "report_band_hz", "notes", "reference_answer"});
   const Node format = root.at("format");
   if (format.string() != "tremor-intervention-problem/1") format.fail("\"tremor-intervention-problem/1\"");
   InterventionProblem p;
@@ -670,13 +674,21 @@ InterventionProblem load_intervention_problem(const std::string& path) {
   p.model = load_model(p.model_path);
   p.input_files = {p.path, p.model_path};
   if (auto ps = root.find("postures")) read_postures(*ps, p);
+  p.loop = io_detail::read_loop(root, p.model, p.model_path);
+  if (p.loop.closed)
+    for (const NamedModel& nm : p.postures)
+      if (!nm.model.feedback) root.at("loop").fail("a feedback block in every posture's model to close the loop of", "none in " + nm.label);
   // The question is the user's to ask: no default objective (where tremor is measured, and at
   // which frequencies, changes the answer).
   if (!root.has("objective"))
     throw InputError(path, "/objective",
                      "an objective (its \"output\": where tremor is measured, and its \"frequency\": at which frequencies)", "none");
   p.objective = read_objective(root.at("objective"), p.model);
-  if (auto c = root.find("constraints")) p.constraints = read_constraints(*c);
+  if (auto c = root.find("constraints")) {
+    p.constraints = read_constraints(*c);
+    if (p.constraints.min_reflex_margin && !p.loop.closed)
+      c->at("min_reflex_margin").fail("a closed loop (\"loop\": \"closed\") for a reflex-margin constraint", "an open loop");
+  }
   if (auto ivs = root.find("interventions"))
     for (std::size_t i = 0; i < ivs->size(); ++i) p.design.interventions.push_back(read_intervention(ivs->at(i), p));
   p.search = read_search_spec(root, p);

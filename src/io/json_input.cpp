@@ -329,5 +329,40 @@ Eigen::MatrixXd Node::matrix(Eigen::Index rows, Eigen::Index cols) const {
   return out;
 }
 
+LoopSpec read_loop(const Node& root, const LimbModel& model, const std::string& model_path) {
+  LoopSpec spec;
+  if (auto l = root.find("loop")) {
+    const std::string loop = l->string();
+    if (loop != "open" && loop != "closed") l->fail("\"open\" or \"closed\"");
+    spec.closed = loop == "closed";
+    if (spec.closed && !model.feedback)
+      l->fail("a model with a feedback block to close the loop of", "none in " + model_path + " (model '" + model.name + "')");
+  }
+  const auto r = root.find("reflex");
+  if (!r) {
+    if (spec.closed) root.fail("a \"reflex\" block with the spindle scale beside \"loop\": \"closed\"", "none");
+    return spec;
+  }
+  if (!spec.closed) r->fail("no \"reflex\" block with an open loop (set \"loop\": \"closed\")");
+  r->expect_object();
+  r->allow_only({"spindle_scale", "margin_fraction", "tendon_organs", "command_at", "notes"});
+  const bool absolute = r->has("spindle_scale"), fraction = r->has("margin_fraction");
+  if (absolute == fraction) r->fail("exactly one of \"spindle_scale\" (kP) and \"margin_fraction\" (kP as a fraction of the margin)");
+  if (absolute) spec.spindle_scale = r->at("spindle_scale").non_negative_number();
+  if (fraction) {
+    const Node f = r->at("margin_fraction");
+    const double v = f.non_negative_number();
+    if (!(v < 1)) f.fail("a fraction below 1 (at the margin the loop oscillates)");
+    spec.margin_fraction = v;
+  }
+  if (auto t = r->find("tendon_organs")) spec.tendon_organ_scale = t->boolean() ? 1.0 : 0.0;
+  if (auto c = r->find("command_at")) {
+    const std::string at = c->string();
+    if (at != "muscle" && at != "spinal_cord") c->fail("\"muscle\" or \"spinal_cord\"");
+    spec.command = at == "muscle" ? CommandEntry::muscle : CommandEntry::spinal_cord;
+  }
+  return spec;
+}
+
 }  // namespace io_detail
 }  // namespace tremor

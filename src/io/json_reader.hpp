@@ -3,6 +3,7 @@
 #pragma once
 
 #include "tremor/problem/input_error.hpp"
+#include "tremor/problem/loop_spec.hpp"
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -59,6 +60,10 @@ class Node {
   const nlohmann::json* value_;
   std::string file_, pointer_;
 };
+
+/// "loop" ("open" or "closed") and "reflex" of a problem's root, for its model (read from
+/// `model_path`): closing the loop needs the model's feedback block.
+LoopSpec read_loop(const Node& root, const LimbModel& model, const std::string& model_path);
 
 /// Escapes a key for use in a JSON pointer (RFC 6901: ~ as ~0, / as ~1).
 std::string pointer_token(const std::string& key);

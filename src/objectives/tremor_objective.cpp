@@ -1,6 +1,7 @@
 #include "tremor/objectives/tremor_objective.hpp"
 
 #include "tremor/response/frequency_response.hpp"
+#include "tremor/response/reflex_loop.hpp"
 
 #include <Eigen/LU>
 
@@ -103,16 +104,31 @@ bool touches_impedance(const ModelDirection& d) {
 // Z(w) (the absorbers' term included). Adjoint: dV = -Re sum(dZ o S^T) + the gain terms, with
 // S = G Lambda^T and Lambda = Z^-T wg = Z^-1 wg (Z complex symmetric). An absorber adds
 // dZ = dz r^T r, so its variables contribute -Re(dz r S r^T).
+//
+// In closed loop Z_cl = Z + Zr is not symmetric: Lambda = Z_cl^-T wg, and a gain C_k changes Zr
+// too, by the rank-one dZr = M e_k gamma_k (S M^T)_k (reflex_loop.hpp), which adds
+// -Re(gamma_k (S M^T)_k S M e_k) per unit of C_k.
 void design_gradient(const DesignMap& map, const Eigen::VectorXd& x, double w, const Eigen::MatrixXcd& wg, const FrequencyTerms& t,
                      const ResponseWorkspace& ws, Eigen::Ref<Eigen::VectorXd> out) {
   Eigen::MatrixXcd s, lambda;
   bool have_s = false;
+  const bool closed = map.base().closed_loop();
   auto need_s = [&] {
     if (have_s) return;
-    ws.solve(wg, lambda);
+    if (closed) {
+      ws.solve_transposed(wg, lambda);
+    } else {
+      ws.solve(wg, lambda);
+    }
     s = t.g * lambda.transpose();
     have_s = true;
   };
+  Eigen::VectorXcd gamma;
+  Eigen::MatrixXd stretch;
+  if (closed) {
+    gamma = reflex_terms(map.base(), w).spindle_per_force;
+    stretch = spindle_stretch_map(map.base());
+  }
   for (Eigen::Index j = 0; j < map.size(); ++j) {
     const ModelDirection& d = map.direction(j);
     double dj = 0;
@@ -125,8 +141,15 @@ void design_gradient(const DesignMap& map, const Eigen::VectorXd& x, double w, c
         dj -= (dz_of(d, w).array() * s.transpose().array()).sum().real();
       }
     }
-    for (Eigen::Index k = 0; k < d.peak_force.size(); ++k)
-      if (d.peak_force(k) != 0.0) dj += d.peak_force(k) * (wg.col(k).array() * t.unit.col(k).array()).sum().real();
+    for (Eigen::Index k = 0; k < d.peak_force.size(); ++k) {
+      if (d.peak_force(k) == 0.0) continue;
+      dj += d.peak_force(k) * (wg.col(k).array() * t.unit.col(k).array()).sum().real();
+      if (closed) {
+        need_s();
+        const Complex through = (stretch.row(k).cast<Complex>() * s * map.base().moment_arm_m.col(k).cast<Complex>())(0, 0);
+        dj -= d.peak_force(k) * (gamma(k) * through).real();
+      }
+    }
     out(j) = dj;
   }
   for (const AbsorberSite& a : map.absorbers()) {
@@ -281,6 +304,23 @@ DesignEvaluator::DesignEvaluator(DesignMap map, TremorObjectiveSpec spec, Constr
       constraint_names_.push_back("stroke " + a.label + " at " + std::to_string(spec_.frequencies_hz[f]).substr(0, 5) + " Hz");
     }
   }
+  if (constraints_.min_reflex_margin) {
+    if (!map_.base().closed_loop()) throw std::invalid_argument("a reflex-margin constraint needs a closed-loop model");
+    const SpindleMargin margin = spindle_margin(loop_model(map_.design().values()));
+    if (!std::isfinite(margin.margin) || margin.crossings.empty())
+      throw std::invalid_argument("a reflex-margin constraint on a loop whose loci never cross the negative real axis");
+    base_crossing_ = margin.crossings.front();
+    constraint_names_.push_back("reflex margin");
+  }
+}
+
+LimbModel DesignEvaluator::loop_model(const Eigen::VectorXd& x) const {
+  return map_.absorbers().empty() ? map_.apply(x) : map_.augmented_model(x);
+}
+
+double DesignEvaluator::margin_constraint(const Eigen::VectorXd& x) const {
+  const LocusCrossing c = follow_crossing(loop_model(x), *base_crossing_);
+  return *constraints_.min_reflex_margin * map_.base().feedback->spindle_scale / c.gain - 1.0;
 }
 
 Eigen::VectorXd DesignEvaluator::objective_per_frequency(const Eigen::VectorXd& x, Eigen::MatrixXd* gradient) const {
@@ -330,15 +370,39 @@ void DesignEvaluator::constraints(const Eigen::VectorXd& x, Eigen::Ref<Eigen::Ve
     const Eigen::Index n = model.dof_count();
     ResponseWorkspace ws(model);
     Eigen::MatrixXcd g3;
+    const bool closed = model.closed_loop();
+    const Eigen::MatrixXd stretch = closed ? spindle_stretch_map(model) : Eigen::MatrixXd();
     for (std::size_t f = 0; f < vf.size(); ++f) {
       const double w = angular_frequency(vf[f]);
       if (!map_.absorbers().empty()) ws.bind(map_.at_frequency(model, x, w));
       ws.impedance(w, g3);
+      const Eigen::VectorXcd gamma = closed ? reflex_terms(model, w).spindle_per_force : Eigen::VectorXcd();
       for (Eigen::Index i = 0; i < n; ++i) {
         const Complex gii = g3(i, i);
         const double mag = std::abs(gii);
         values(row) = keep * base_voluntary_(i, static_cast<Eigen::Index>(f)) - mag;
-        if (jacobian && mag > 0) {
+        if (jacobian && mag > 0 && closed) {
+          // dG3_ii = -G3_i. dZ G3_.i (G3 = Z_cl^-1 is not symmetric in closed loop), dZ including
+          // the reflexes' rank-one change with a gain C_k.
+          const Eigen::RowVectorXcd left = g3.row(i);
+          const Eigen::VectorXcd right = g3.col(i);
+          auto add = [&](Eigen::Index var, Complex dgii) { (*jacobian)(row, var) += -(std::conj(gii) * dgii).real() / mag; };
+          for (Eigen::Index j = 0; j < nx; ++j) {
+            const ModelDirection& d = map_.direction(j);
+            if (touches_impedance(d)) add(j, -(left * dz_of(d, w) * right)(0, 0));
+            for (Eigen::Index k = 0; k < d.peak_force.size(); ++k)
+              if (d.peak_force(k) != 0.0)
+                add(j, -d.peak_force(k) * gamma(k) * (left * model.moment_arm_m.col(k).cast<Complex>())(0, 0) *
+                           (stretch.row(k).cast<Complex>() * right)(0, 0));
+          }
+          for (const AbsorberSite& a : map_.absorbers()) {
+            const Complex lr = (left * a.row.transpose().cast<Complex>())(0, 0), rr = (a.row.cast<Complex>() * right)(0, 0);
+            const AbsorberTerms at = absorber_terms(a.inertia(x), x(a.tuning), x(a.damping_ratio), w);
+            add(a.mass, -at.dz_dinertia * a.inertia_per_kg * lr * rr);
+            add(a.tuning, -at.dz_dtuning * lr * rr);
+            add(a.damping_ratio, -at.dz_ddamping * lr * rr);
+          }
+        } else if (jacobian && mag > 0) {
           for (Eigen::Index j = 0; j < nx; ++j) {
             const ModelDirection& d = map_.direction(j);
             if (!touches_impedance(d)) continue;
@@ -377,6 +441,22 @@ void DesignEvaluator::constraints(const Eigen::VectorXd& x, Eigen::Ref<Eigen::Ve
     values(row) = map_.weakness_n(x, jacobian ? &g : nullptr) - *constraints_.max_weakness_n;
     if (jacobian) jacobian->row(row) = g.transpose();
     ++row;
+  }
+  if (base_crossing_) {
+    // The last row (after the strokes).
+    const Eigen::Index last = constraint_count() - 1;
+    values(last) = margin_constraint(x);
+    if (jacobian) {
+      const Eigen::VectorXd lo = map_.design().lower_bounds(), hi = map_.design().upper_bounds();
+      for (Eigen::Index j = 0; j < nx; ++j) {
+        // Central differences, the step a millionth of the variable's range, kept within its bounds.
+        const double h = 1e-6 * std::max(hi(j) - lo(j), 1e-12);
+        Eigen::VectorXd up = x, down = x;
+        up(j) = std::min(x(j) + h, hi(j));
+        down(j) = std::max(x(j) - h, lo(j));
+        if (up(j) > down(j)) (*jacobian)(last, j) = (margin_constraint(up) - margin_constraint(down)) / (up(j) - down(j));
+      }
+    }
   }
   if (stroke_rows_.empty()) return;
   // Stroke = scale |rho| T_y: T_y the tremor of the absorber's coordinate (its gradient by the

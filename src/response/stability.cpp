@@ -66,10 +66,12 @@ struct TailBound {
 };
 
 // The return difference F(jw) = det(W) det(Z + Zr) / det(Z) at spindle scale kp.
+// (Row-major, for the reason given at unit_loop_eigenvalues.)
 Complex return_difference(const LimbModel& model, double w, double kp) {
+  using RowMajor = Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   const ReflexTerms t = reflex_terms(*model.feedback, model.muscles, w, kp);
-  const Eigen::MatrixXcd z = dynamic_stiffness(model, w);
-  Complex det = z.partialPivLu().solve(z + reflex_stiffness(model, w, kp)).determinant();
+  const RowMajor z = dynamic_stiffness(model, w), zcl = z + reflex_stiffness(model, w, kp);
+  Complex det = Eigen::PartialPivLU<RowMajor>(zcl).determinant() / Eigen::PartialPivLU<RowMajor>(z).determinant();
   for (Eigen::Index k = 0; k < t.tendon_return.size(); ++k) det *= t.tendon_return(k);
   return det;
 }
@@ -144,9 +146,15 @@ NyquistCount nyquist_count(const LimbModel& model) {
 
 namespace {
 
+// The loci's solves use row-major matrices, a type of their own: a program that instantiates
+// Eigen's LU or eigenvalue solvers for MatrixXcd in code compiled without optimisation (the unit
+// tests) would otherwise lend the library those slow copies of the same inline templates.
+using RowMajorComplex = Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 Eigen::VectorXcd unit_loop_eigenvalues(const LimbModel& model, double w) {
-  const Eigen::MatrixXcd l1 = dynamic_stiffness(model, w).partialPivLu().solve(reflex_stiffness(model, w, 1.0));
-  return Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(l1, false).eigenvalues();
+  const RowMajorComplex z = dynamic_stiffness(model, w), zr = reflex_stiffness(model, w, 1.0);
+  const RowMajorComplex l1 = Eigen::PartialPivLU<RowMajorComplex>(z).solve(zr);
+  return Eigen::ComplexEigenSolver<RowMajorComplex>(l1, false).eigenvalues();
 }
 
 // The eigenvalue of `set` nearest to `target`.
@@ -226,6 +234,42 @@ SpindleMargin spindle_margin(const LimbModel& model) {
   out.below = nyquist_count(with_loop(model, true, 0.98 * out.margin, f.gto_scale));
   out.above = nyquist_count(with_loop(model, true, 1.02 * out.margin, f.gto_scale));
   return out;
+}
+
+LocusCrossing follow_crossing(const LimbModel& model, const LocusCrossing& near) {
+  feedback_of(model, "follow_crossing");
+  const Complex target(-1.0 / near.gain, 0.0);
+  auto at = [&](double hz, Complex guess) { return nearest(unit_loop_eigenvalues(model, angular_frequency(hz)), guess); };
+  if (near.frequency_hz == 0.0) {
+    const Complex c = at(0.0, target);
+    if (!(c.real() < 0)) throw std::runtime_error("follow_crossing: the static crossing has left the negative real axis");
+    return {0.0, -1.0 / c.real()};
+  }
+  // A bracket around the previous frequency, widened step by step up to 2 Hz either side.
+  double lo = near.frequency_hz, hi = near.frequency_hz;
+  Complex at_lo = at(lo, target), at_hi = at_lo;
+  for (double half = 0.01; half <= 2.0 && (at_lo.imag() > 0) == (at_hi.imag() > 0); half *= 2.0) {
+    lo = std::max(near.frequency_hz - half, 0.0);
+    hi = near.frequency_hz + half;
+    at_lo = at(lo, target);
+    at_hi = at(hi, target);
+  }
+  if ((at_lo.imag() > 0) == (at_hi.imag() > 0))
+    throw std::runtime_error("follow_crossing: the locus no longer crosses the real axis within 2 Hz of " + std::to_string(near.frequency_hz) + " Hz");
+  while (hi - lo > 1e-10) {
+    const double mid = 0.5 * (lo + hi);
+    const Complex c = at(mid, 0.5 * (at_lo + at_hi));
+    if ((c.imag() > 0) == (at_lo.imag() > 0)) {
+      lo = mid;
+      at_lo = c;
+    } else {
+      hi = mid;
+      at_hi = c;
+    }
+  }
+  const Complex c = std::abs(at_lo.imag()) < std::abs(at_hi.imag()) ? at_lo : at_hi;
+  if (!(c.real() < 0)) throw std::runtime_error("follow_crossing: the locus now crosses the positive real axis");
+  return {0.5 * (lo + hi), -1.0 / c.real()};
 }
 
 namespace {

@@ -16,6 +16,7 @@
 #include "tremor/model/defaults.hpp"
 #include "tremor/model/limb_model.hpp"
 #include "tremor/response/frequency_response.hpp"
+#include "tremor/response/stability.hpp"
 
 #include <Eigen/Core>
 
@@ -77,6 +78,12 @@ struct ConstraintSpec {
   /// (translational absorbers) or degrees (rotational ones).
   std::optional<double> max_stroke_mm;
   std::optional<double> max_stroke_deg;
+  /// Closed loop only: the loop with the design keeps a spindle-gain margin of at least this
+  /// factor times the model's kP: c = factor kP / margin(x) - 1 <= 0, the margin that of the
+  /// base model's first locus crossing, followed as the design changes (follow_crossing() of
+  /// stability.hpp; its gradient by central differences). The studies check the final design's
+  /// whole margin (spindle_margin()) afterwards.
+  std::optional<double> min_reflex_margin;
   /// The one feasibility tolerance, in each constraint's own units: c(x) <= tolerance is met, and
   /// |c(x)| <= tolerance is active (at its limit). The optimisers are given the same value.
   double tolerance = defaults::constraint_tolerance;
@@ -155,6 +162,11 @@ class DesignEvaluator {
     double bound = 0, scale = 0;  ///< mm or degrees, and the factor from m or rad
   };
   std::vector<StrokeRow> stroke_rows_;  ///< after the voluntary, mass and weakness constraints
+  /// The base model's first locus crossing, for the reflex-margin constraint (the last row).
+  std::optional<LocusCrossing> base_crossing_;
+  /// The loop at x as its stability is judged: apply(x), or with absorbers augmented_model(x).
+  LimbModel loop_model(const Eigen::VectorXd& x) const;
+  double margin_constraint(const Eigen::VectorXd& x) const;
   std::vector<std::string> constraint_names_;
 };
 

@@ -4,6 +4,7 @@
 
 #include "tremor/model/defaults.hpp"
 #include "tremor/model/limb_model.hpp"
+#include "tremor/problem/loop_spec.hpp"
 #include "tremor/problem/named_model.hpp"
 #include "tremor/response/frequency_response.hpp"
 #include "tremor/response/input_signals.hpp"
@@ -61,6 +62,7 @@ struct AnalysisProblem {
   std::string path;        ///< the problem file
   std::string model_path;  ///< resolved relative to the problem file's folder
   LimbModel model;
+  LoopSpec loop;           ///< "loop" and "reflex" (the CLI closes the loop after reading)
   StudyOptions options;    ///< options.postures holds the loaded posture models
   /// Every file read: the problem, its model and the posture models (a results folder must not
   /// hold any of them, or replacing it would delete them).

@@ -10,6 +10,7 @@
 #include "tremor/objectives/tremor_objective.hpp"
 #include "tremor/optimise/placement_search.hpp"
 #include "tremor/optimise/search_spec.hpp"
+#include "tremor/problem/loop_spec.hpp"
 #include "tremor/problem/named_model.hpp"
 
 #include <optional>
@@ -38,6 +39,9 @@ struct InterventionProblem {
   std::string path, name, description;
   std::string model_path;
   LimbModel model;
+  /// "loop" and "reflex": open (the default) or the reflex loop closed, on the model and every
+  /// posture (the CLI closes it after reading: close_loop() of the studies).
+  LoopSpec loop;
   /// Robust designs: the objective over several postures (empty: the model alone).
   std::vector<NamedModel> postures;
   PostureCombination posture_combination = PostureCombination::mean;

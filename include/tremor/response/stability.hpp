@@ -64,6 +64,14 @@ struct SpindleMargin {
 /// crossing found (no later crossing can be first), each crossing refined by bisection to 1e-10 Hz.
 SpindleMargin spindle_margin(const LimbModel& model);
 
+/// The crossing of a slightly changed loop (a design of the model `near` was found on) that
+/// continues `near`: the eigenvalue of L1 nearest to -1/near.gain is followed in frequency, from a
+/// bracket of its sign change of Im found within 2 Hz of near.frequency_hz, by bisection to 1e-10 Hz.
+/// About 50 eigenvalue solves of n x n, so cheap enough for a constraint inside an optimisation;
+/// it follows one locus and does not look for new ones (spindle_margin() does). Throws
+/// std::runtime_error when the locus no longer crosses the negative real axis near there.
+LocusCrossing follow_crossing(const LimbModel& model, const LocusCrossing& near);
+
 /// The closed loop's state matrix with every delay replaced by its Pade approximation of the
 /// given order (0: no delays, 1 or 2), the states those of state_space() followed by the delays':
 /// an independent, approximate route (the source's scripts approximate delays this way).
