@@ -90,6 +90,17 @@ def main():
             common + f"Averaged posture P{i} of 7. " + avg["what"] + " D and K of the published default posture. Source: " + avg["source"] + ".",
             ref, p["q_rad"], p["I"], pd["D"], pd["K"], p["M"], p["hand_jacobian"],
             "Hand Jacobian of the same source (field Jac): rows hand linear velocity x, y, z (m/s per rad/s), then angular velocity (rad/s per rad/s).")
+    # The published default with the lab's reflex loop, for the closed-loop questions: its hand
+    # Jacobian and segment lengths are those of the committed corie2019_default.json (derived by
+    # `tremor derive-jacobian`), so it is made from that file when it is there.
+    committed = out_dir / "corie2019_default.json"
+    if committed.exists():
+        reflex = json.loads(committed.read_text())
+        reflex["name"] = "corie2019_default_reflex"
+        reflex["provenance"] = (reflex["provenance"] + " With the reflex loop of the lab's closed-loop model (its posture 1 equals this "
+                                "posture up to rounding, see lab_posture_1.json), for closed-loop questions.")
+        reflex["feedback"] = feedback
+        files["corie2019_default_reflex"] = reflex
     out_dir.mkdir(parents=True, exist_ok=True)
     for name, m in files.items():
         (out_dir / f"{name}.json").write_text(json.dumps(m, indent=2) + "\n")

@@ -64,7 +64,7 @@ LimbModel random_model(int n, int m, unsigned seed) {
 TEST_CASE("ResponseBatch equals Eigen's pivoted LU on every shipped model, without row exchanges", "[response][batch]") {
   // 4-12 Hz (the benchmark's band) and 0-20 Hz through the resonances; 1001 and 203 points, so
   // the last batch is short for every vector width. The default and lab-posture models are
-  // exactly symmetric (the symmetric sweep runs); the averaged postures are symmetric only to
+  // exactly symmetric, the default also with its reflex loop (the symmetric sweep runs); the averaged postures are symmetric only to
   // rounding (Gauss-Jordan runs): both inversions are covered.
   int swept = 0, gauss_jordan = 0;
   for (const auto& file : test::shipped_model_files()) {
@@ -83,7 +83,7 @@ TEST_CASE("ResponseBatch equals Eigen's pivoted LU on every shipped model, witho
       else CHECK(batch.pivoted_points() <= 10);
     }
   }
-  CHECK(swept == 5);
+  CHECK(swept == 6);
   CHECK(gauss_jordan == 7);
 }
 

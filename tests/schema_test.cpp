@@ -318,7 +318,7 @@ TEST_CASE("the analysis-problem schema rejects what the parser rejects, with the
       {"a bad input", [](json& d) { d["input"] = "force"; }, "/input: expected one of [\"muscle\",\"torque\"], found \"force\""},
       {"a bad analysis", [](json& d) { d["analyses"] = {"magnitude", "magnitud"}; },
        "/analyses/1: expected one of [\"time_domain\",\"impulse\",\"magnitude\",\"phasors\",\"magnitude_table\",\"top_contributors\","
-       "\"coupling\",\"sensitivity\",\"principles\"], found \"magnitud\""},
+       "\"coupling\",\"sensitivity\",\"principles\",\"reflex\"], found \"magnitud\""},
       {"three time constants", [](json& d) { d[ptr("/sensitivity/time_constants_ms/0")] = {15, 40, 80}; },
        "/sensitivity/time_constants_ms/0: too many items"},
       {"a zero time constant", [](json& d) { d[ptr("/sensitivity/time_constants_ms/0/0")] = 0; },

@@ -21,14 +21,16 @@ Command add_analyse(CLI::App& app) {
   add_folder_options(sub, *o, "Analysis problem JSON (format tremor-analysis-problem/1; problems/corie2019.json, ...)");
   return {sub, [o]() {
             const auto start = std::chrono::steady_clock::now();
-            const AnalysisProblem problem = load_analysis_problem(o->problem);
+            AnalysisProblem problem = load_analysis_problem(o->problem);
+            const LoopSetting loop = close_loop(problem);
             const std::string out = o->out.empty() ? "results/" + problem.options.name : o->out;
             const std::vector<std::string> inputs = files_read(problem);
             ResultsFolder folder(out, o->force, {inputs.begin(), inputs.end()});
             auto say = [&](const std::string& line) {
               if (!o->quiet) progress("analyse: " + line);
             };
-            const StudyResult result = run_study(problem.model, problem.options, say);
+            StudyResult result = run_study(problem.model, problem.options, say);
+            result.loop = loop;
             say("writing the report");
             AnalysisReportOptions ro;
             ro.plots = !o->no_plots;

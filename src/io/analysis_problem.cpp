@@ -84,7 +84,7 @@ std::vector<Analysis> read_analyses(const Node& a) {
       out.push_back(parse_analysis(item.string()));
     } catch (const std::invalid_argument&) {
       std::string list;
-      for (Analysis x : all_analyses()) list += (list.empty() ? "" : ", ") + to_string(x);
+      for (Analysis x : known_analyses()) list += (list.empty() ? "" : ", ") + to_string(x);
       item.fail("one of " + list);
     }
   }
@@ -220,7 +220,15 @@ AnalysisProblem load_analysis_problem(const std::string& path) {
     o.reference_frequency_hz = f->positive_number();
     if (o.reference_frequency_hz > defaults::max_frequency_hz) f->fail("a frequency of at most " + defaults::max_frequency_text());
   }
-  if (auto a = root.find("analyses")) o.analyses = read_analyses(*a);
+  if (auto a = root.find("analyses")) {
+    o.analyses = read_analyses(*a);
+    if (std::find(o.analyses.begin(), o.analyses.end(), Analysis::reflex) != o.analyses.end() && !p.model.feedback)
+      a->fail("no \"reflex\" analysis for a model without a feedback block", "\"reflex\" with model '" + p.model.name + "'");
+  } else if (p.model.feedback) {
+    o.analyses = known_analyses();
+  }
+  if (p.loop.closed && o.input == Submodel::impedance)
+    root.at("loop").fail("muscle input for a closed reflex loop (it is driven by muscle activity)", "\"input\": \"torque\"");
   if (auto d = root.find("distal_dofs")) o.distal_dofs = read_names(*d, p.model.dof_names, "DOF name");
   if (auto f = root.find("forearm_muscles")) o.forearm_muscles = read_names(*f, p.model.muscle_names(), "muscle name");
   if (auto td = root.find("time_domain")) read_time_domain(*td, p.model, o);

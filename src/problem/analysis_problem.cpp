@@ -9,6 +9,12 @@ std::vector<Analysis> all_analyses() {
           Analysis::top_contributors, Analysis::coupling, Analysis::sensitivity, Analysis::principles};
 }
 
+std::vector<Analysis> known_analyses() {
+  std::vector<Analysis> out = all_analyses();
+  out.push_back(Analysis::reflex);
+  return out;
+}
+
 std::string to_string(Analysis a) {
   switch (a) {
     case Analysis::time_domain: return "time_domain";
@@ -20,15 +26,16 @@ std::string to_string(Analysis a) {
     case Analysis::coupling: return "coupling";
     case Analysis::sensitivity: return "sensitivity";
     case Analysis::principles: return "principles";
+    case Analysis::reflex: return "reflex";
   }
   return "?";
 }
 
 Analysis parse_analysis(const std::string& name) {
-  for (Analysis a : all_analyses())
+  for (Analysis a : known_analyses())
     if (to_string(a) == name) return a;
   std::string list;
-  for (Analysis a : all_analyses()) list += (list.empty() ? "" : ", ") + to_string(a);
+  for (Analysis a : known_analyses()) list += (list.empty() ? "" : ", ") + to_string(a);
   throw std::invalid_argument("unknown analysis '" + name + "' (expected one of " + list + ")");
 }
 

@@ -115,6 +115,32 @@ std::string analysis_json(const StudyResult& r) {
                         {"pulse_widths", pulses_json(s.pulse_widths)},
                         {"pulse_shapes", pulses_json(s.pulse_shapes)}};
   }
+  if (r.loop.closed)
+    j["loop"] = {{"closed", true}, {"spindle_scale", r.loop.spindle_scale}, {"tendon_organ_scale", r.loop.tendon_organ_scale},
+                 {"margin", number_json(r.loop.margin.margin)}, {"margin_frequency_hz", number_json(r.loop.margin.frequency_hz)}};
+  if (r.reflex) {
+    const ReflexAnalysis& x = *r.reflex;
+    ojson margins = ojson::array();
+    for (const ReflexMarginRow& m : x.margins)
+      margins.push_back({{"model", m.label},
+                         {"tendon_organs", m.tendon_organs},
+                         {"margin", number_json(m.margin.margin)},
+                         {"frequency_hz", number_json(m.margin.frequency_hz)},
+                         {"confirmed", m.margin.confirmed()},
+                         {"pade_first_order", number_json(m.pade_first)},
+                         {"pade_second_order", number_json(m.pade_second)}});
+    ojson scalings = ojson::array();
+    for (const ReflexScaling& sc : x.scalings) {
+      ojson principles = ojson::array();
+      for (const PrincipleCheck& p : sc.principles) principles.push_back({{"id", p.id}, {"holds", p.holds}});
+      scalings.push_back({{"margin_fraction", sc.margin_fraction},
+                          {"spindle_scale", sc.spindle_scale},
+                          {"tendon_organs", sc.tendon_organs},
+                          {"summed_magnitude_at_reference", to_json(sc.summed_at_reference)},
+                          {"principles", principles}});
+    }
+    j["reflex"] = {{"published_c_max", x.published_c_max}, {"margins", margins}, {"scalings", scalings}};
+  }
   ojson pr = ojson::array();
   for (const auto& p : report_detail::principle_texts(r)) pr.push_back({{"id", p.id}, {"statement", p.statement}, {"holds", p.holds}, {"evidence", p.evidence}});
   j["principles"] = pr;

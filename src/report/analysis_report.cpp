@@ -140,6 +140,11 @@ std::string asked_section(const Context& c) {
   s << "- **Model:** " << c.r.model_name << " (" << count_of(c.n, "DOF", "DOF") << ": " << join(c.r.dofs) << "; "
     << count_of(c.p, c.input_word, c.inputs_word) << (c.torque ? "" : ": " + join(c.r.inputs)) << ")\n";
   s << "- **Input:** " << input_description(c) << "\n";
+  if (c.r.loop.closed)
+    s << "- **Reflex loop:** closed, spindle scale kP = " << fixed(c.r.loop.spindle_scale, 4)
+      << (c.r.loop.margin_fraction ? " (" + fixed(100 * *c.r.loop.margin_fraction, 0) + "% of the margin " + fixed(c.r.loop.margin.margin, 4) + ")" : std::string())
+      << ", tendon organs " << (c.r.loop.tendon_organ_scale > 0 ? "on" : "off") << "; every response below is the closed loop's (exact delays; "
+      << "time-domain records with the delays rounded to the time step)\n";
   s << "- **Band:** " << hz(o.band_low_hz) << "–" << hz(o.band_high_hz) << " Hz in steps of " << hz(o.band_step_hz)
     << " Hz; **reference frequency** " << hz(o.reference_frequency_hz) << " Hz (phasors, magnitude table, coupling and sensitivity)\n";
   const auto distal = c.dof_names(c.distal()), forearm = c.input_names(c.forearm());
@@ -148,7 +153,9 @@ std::string asked_section(const Context& c) {
   if (!forearm.empty()) groups.push_back(std::string(distal.empty() ? "**Forearm muscles:** " : "**forearm muscles:** ") + join(forearm));
   if (!groups.empty()) s << "- " << join(groups, "; ") << "\n";
   std::vector<std::string> run, skipped;
-  for (Analysis a : all_analyses()) {
+  std::vector<Analysis> listed = all_analyses();
+  if (std::find(o.analyses.begin(), o.analyses.end(), Analysis::reflex) != o.analyses.end()) listed.push_back(Analysis::reflex);
+  for (Analysis a : listed) {
     const bool wanted = std::find(o.analyses.begin(), o.analyses.end(), a) != o.analyses.end();
     (wanted ? run : skipped).push_back(to_string(a));
   }
@@ -255,7 +262,7 @@ void write_analysis_report(const StudyResult& result, const ResultsFolder& folde
 
   std::vector<Section> sections;
   for (auto builder : {time_domain_section, impulse_section, magnitude_section, phasor_section, magnitude_table_section,
-                       top_contributors_section, coupling_section, sensitivity_section, principles_section})
+                       top_contributors_section, coupling_section, sensitivity_section, principles_section, reflex_section})
     if (auto s = builder(c)) sections.push_back(std::move(*s));
   write_data(folder, sections);
   const FigureNumbers numbers(sections);

@@ -62,5 +62,6 @@ std::optional<Section> top_contributors_section(const Context& c);
 std::optional<Section> coupling_section(const Context& c);
 std::optional<Section> sensitivity_section(const Context& c);
 std::optional<Section> principles_section(const Context& c);
+std::optional<Section> reflex_section(const Context& c);
 
 }  // namespace tremor::report_detail

@@ -146,6 +146,32 @@ std::string ranking_json(const InterventionProblem& problem, const RankingStudy&
   ojson placements = ojson::array();
   for (std::size_t k = 0; k < r.placements.size(); ++k) placements.push_back(placement_json(r.placements[k], rank_of(r, k)));
   j["placements"] = placements;
+  if (study.loop.closed) {
+    j["loop"] = {{"closed", true},
+                 {"spindle_scale", study.loop.spindle_scale},
+                 {"tendon_organ_scale", study.loop.tendon_organ_scale},
+                 {"margin_fraction", study.loop.margin_fraction ? ojson(*study.loop.margin_fraction) : ojson(nullptr)},
+                 {"margin", number_json(study.loop.margin.margin)},
+                 {"margin_frequency_hz", number_json(study.loop.margin.frequency_hz)}};
+  }
+  if (study.open_loop) {
+    const SearchResult& open = *study.open_loop;
+    ojson open_placements = ojson::array();
+    for (std::size_t k = 0; k < open.placements.size(); ++k) open_placements.push_back(placement_json(open.placements[k], rank_of(open, k)));
+    j["open_loop"] = {{"baseline_objective", open.baseline_objective}, {"evaluations", open.evaluations}, {"placements", open_placements}};
+    ojson cmp = ojson::array();
+    for (const LoopComparison& c : study.comparison)
+      cmp.push_back({{"placement", c.label},
+                     {"closed_loop_rank", c.closed && rank_of(r, *c.closed) ? ojson(*rank_of(r, *c.closed)) : ojson(nullptr)},
+                     {"open_loop_rank", c.open && rank_of(open, *c.open) ? ojson(*rank_of(open, *c.open)) : ojson(nullptr)},
+                     {"open_optimum_stable_in_closed_loop", c.open_design_stable},
+                     {"open_optimum_closed_loop_reduction_percent", number_json(c.open_design_closed_reduction_percent)},
+                     {"closed_optimum_margin", c.closed ? number_json(c.closed_design_margin) : ojson(nullptr)},
+                     {"margin_ratio", c.closed ? number_json(c.margin_ratio) : ojson(nullptr)},
+                     {"sign_changes", c.sign_changes},
+                     {"loses_margin", c.loses_margin}});
+    j["loop_comparison"] = cmp;
+  }
   if (!study.absorbers.empty()) {
     j["tremor_frequency_hz"] = study.tremor_frequency_hz;
     ojson absorbers = ojson::array();
@@ -317,7 +343,8 @@ std::string constraints_paragraph(const ConstraintSpec& c) {
   if (c.max_weakness_n) md << " weakness at most " << sig(*c.max_weakness_n, 3) << " N;";
   if (c.max_stroke_mm) md << " a translational absorber's stroke at most " << sig(*c.max_stroke_mm, 3) << " mm;";
   if (c.max_stroke_deg) md << " a rotational absorber's stroke at most " << sig(*c.max_stroke_deg, 3) << " degrees;";
-  if (!c.voluntary && !c.max_added_mass_kg && !c.max_weakness_n && !c.max_stroke_mm && !c.max_stroke_deg) md << " none;";
+  if (c.min_reflex_margin) md << " the closed loop with the design keeps a spindle-gain margin of at least " << sig(*c.min_reflex_margin, 3) << " times kP;";
+  if (!c.voluntary && !c.max_added_mass_kg && !c.max_weakness_n && !c.max_stroke_mm && !c.max_stroke_deg && !c.min_reflex_margin) md << " none;";
   md << " bounds on every amount. Feasibility tolerance " << sig(c.tolerance, 3)
      << " in each constraint's own units: a constraint within it of its limit is active, beyond it violated.";
   return md.str();
@@ -337,10 +364,24 @@ std::string search_paragraph(const SearchSpec& s, const SearchResult& r) {
 }
 
 /// "## The question": model and objective, constraints, the search.
-Section question_section(const InterventionProblem& problem, const SearchResult& r) {
+/// The closed loop's paragraph: the scales, the margin, and how designs are judged.
+std::string loop_paragraph(const LoopSetting& loop) {
+  std::ostringstream md;
+  md << "Reflex loop: **closed** (muscle spindles and tendon organs of Syndergaard et al. 2025, exact delays), spindle scale kP = "
+     << sig(loop.spindle_scale, 4);
+  if (loop.margin_fraction) md << " (" << sig(100 * *loop.margin_fraction, 3) << "% of the limb's margin)";
+  md << ", tendon organs " << (loop.tendon_organ_scale > 0 ? "on" : "off") << ". Without intervention the loop stays stable up to kP = "
+     << sig(loop.margin.margin, 4) << " (it would oscillate at " << sig(loop.margin.frequency_hz, 3) << " Hz), "
+     << sig(loop.margin_factor(), 3) << " times the kP used. Every tremor below is the closed loop's; a placement whose optimum "
+     << "destabilises the loop is not ranked. The same search in open loop is beside it in \"Open and closed loop\".";
+  return md.str();
+}
+
+Section question_section(const InterventionProblem& problem, const SearchResult& r, const LoopSetting& loop) {
   Section s;
   s.title = "The question";
   s.text(model_paragraph(problem));
+  if (loop.closed) s.text(loop_paragraph(loop));
   s.text(constraints_paragraph(problem.constraints));
   s.text(search_paragraph(*problem.search, r));
   return s;
@@ -417,6 +458,57 @@ Section ranking_section(const InterventionProblem& problem, const SearchResult& 
   if (r.placements.size() > table_rows)
     s.text("The other " + std::to_string(r.placements.size() - table_rows) + " placements are in `ranking.csv` and `ranking.json`.");
   s.add_data("ranking.csv", ranking_csv(r), "every placement: the ranked ones best first, then the rest (no rank)");
+  return s;
+}
+
+std::string percent_or_dash(double v) { return std::isfinite(v) ? sig(v, 3) + "%" : "-"; }
+
+/// "## Open and closed loop": the closed-loop ranking beside the same search in open loop.
+Section loop_comparison_section(const RankingStudy& study, std::size_t table_rows) {
+  Section s;
+  s.title = "Open and closed loop";
+  const SearchResult& open = *study.open_loop;
+  std::size_t sign = 0, lose = 0, unstable = 0;
+  for (const LoopComparison& c : study.comparison) {
+    sign += c.sign_changes;
+    lose += c.closed && c.loses_margin;
+    unstable += c.open && !c.open_design_stable;
+  }
+  std::ostringstream intro;
+  intro << "Each placement optimised in closed loop (its rank and reduction of the closed-loop objective) beside the same placement "
+           "optimised in open loop (its rank and reduction of the open-loop objective), and that open-loop optimum judged in closed "
+           "loop: what a design chosen on the open-loop model would do with the reflexes active. Margin: the closed-loop optimum's "
+           "spindle-gain margin over the limb's own ("
+        << sig(study.loop.margin.margin, 4) << "); below 1 the design brings the loop nearer to oscillation. Flags: **sign** where the "
+        << "open-loop optimum's benefit changes sign in closed loop, **margin** where the closed-loop optimum loses margin, "
+        << "**unstable** where the open-loop optimum destabilises the loop. " << sign << " placement" << (sign == 1 ? "" : "s")
+        << " change sign, " << lose << " lose margin, " << unstable << " open-loop optim" << (unstable == 1 ? "um destabilises" : "a destabilise")
+        << " the loop. The open-loop baseline objective is " << sig(open.baseline_objective, 4) << ", the closed-loop one "
+        << sig(study.search.baseline_objective, 4) << " (same units).";
+  s.text(intro.str());
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < study.comparison.size() && i < table_rows; ++i) {
+    const LoopComparison& c = study.comparison[i];
+    auto rank = [](const SearchResult& r, std::optional<std::size_t> k) {
+      if (!k) return std::string("-");
+      const auto n = rank_of(r, *k);
+      return n ? std::to_string(*n) : std::string("not ranked");
+    };
+    std::vector<std::string> flags;
+    if (c.sign_changes) flags.push_back("sign");
+    if (c.closed && c.loses_margin) flags.push_back("margin");
+    if (c.open && !c.open_design_stable) flags.push_back("unstable");
+    rows.push_back({c.label, rank(study.search, c.closed),
+                    c.closed ? percent_or_dash(study.search.placements[*c.closed].reduction_percent) : "-", rank(open, c.open),
+                    c.open ? percent_or_dash(open.placements[*c.open].reduction_percent) : "-",
+                    c.open ? (c.open_design_stable ? percent_or_dash(c.open_design_closed_reduction_percent) : "unstable") : "-",
+                    c.closed ? sig(c.margin_ratio, 3) : "-", join(flags)});
+  }
+  s.text(table_block({"placement", "closed-loop rank", "closed-loop reduction", "open-loop rank", "open-loop reduction",
+                      "open-loop optimum in closed loop", "margin ratio", "flags"},
+                     rows));
+  if (study.comparison.size() > table_rows)
+    s.text(std::to_string(study.comparison.size() - table_rows) + " more placements are in ranking.json (\"loop_comparison\").");
   return s;
 }
 
@@ -507,10 +599,11 @@ void write_ranking_report(const InterventionProblem& problem, const RankingStudy
 
   std::vector<Section> sections(1);  // the untitled introduction: the problem's description
   if (!problem.description.empty()) sections[0].text(problem.description);
-  sections.push_back(question_section(problem, study.search));
+  sections.push_back(question_section(problem, study.search, study.loop));
   sections.push_back(answer_section(problem, study));
   sections.push_back(ranking_section(problem, study.search, options.table_rows));
   if (!study.absorbers.empty()) sections.push_back(absorbers_section(problem, study, options.table_rows));
+  if (study.open_loop) sections.push_back(loop_comparison_section(study, options.table_rows));
   if (harmful_count(study.search) > 0) sections.push_back(harmful_section(study.search));
   sections.push_back(figures_section(problem, study, options.table_rows));
   write_data(folder, sections);

@@ -1,5 +1,7 @@
 #include "tremor/response/time_domain.hpp"
 
+#include "tremor/response/closed_loop_time.hpp"
+
 #include "tremor/model/defaults.hpp"
 
 #include "tremor/response/modes.hpp"
@@ -49,10 +51,43 @@ double settling_time(const Eigen::VectorXd& t, const Eigen::VectorXd& y, double 
   return t(last) + (e0 - band) / (e0 - e1) * (t(last + 1) - t(last));
 }
 
+namespace {
+
+// The closed loop's impulse responses: each muscle's activity a triangle of unit area and width
+// dt at t = 0 (2/dt at the first sample, linear to 0 at the second), simulated with the delays
+// rounded to the step (simulate_closed_loop()).
+ImpulseResponses closed_loop_impulses(const LimbModel& model, const ImpulseOptions& opt, Eigen::Index steps) {
+  if (opt.input != Submodel::full)
+    throw std::invalid_argument("impulse_responses: a closed reflex loop is driven by muscle activity (full), not by joint torque");
+  const Eigen::Index n = model.dof_count(), m = model.muscle_count();
+  ImpulseResponses out;
+  out.closed_loop = true;
+  out.displacement.assign(static_cast<std::size_t>(m), Eigen::MatrixXd(steps, n));
+  for (Eigen::Index k = 0; k < m; ++k) {
+    Eigen::MatrixXd input = Eigen::MatrixXd::Zero(steps, m);
+    input(0, k) = 2.0 / opt.dt_s;
+    ClosedLoopSimulation c = simulate_closed_loop(model, input, opt.dt_s);
+    if (k == 0) {
+      out.time_s = c.time_s;
+      out.delays_exact = c.delays_exact;
+      out.max_delay_rounding_s = c.max_delay_rounding_s;
+    }
+    out.displacement[static_cast<std::size_t>(k)] = std::move(c.displacement);
+  }
+  out.settling_time_s.resize(n, m);
+  for (Eigen::Index k = 0; k < m; ++k)
+    for (Eigen::Index i = 0; i < n; ++i)
+      out.settling_time_s(i, k) = settling_time(out.time_s, out.displacement[static_cast<std::size_t>(k)].col(i), 0.0);
+  return out;
+}
+
+}  // namespace
+
 ImpulseResponses impulse_responses(const LimbModel& model, const ImpulseOptions& opt) {
   const double duration = impulse_duration_s(model, opt);
   check_time_grid(duration, opt.dt_s);
   const auto steps = static_cast<Eigen::Index>(std::ceil(duration / opt.dt_s)) + 1;
+  if (model.closed_loop()) return closed_loop_impulses(model, opt, steps);
   const StateSpace ss = state_space(model, opt.input);
   const Eigen::MatrixXd phi = (ss.a * opt.dt_s).exp();
   const Eigen::Index n = model.dof_count(), m = ss.b.cols();
@@ -75,6 +110,21 @@ ImpulseResponses impulse_responses(const LimbModel& model, const ImpulseOptions&
 }
 
 Simulation simulate(const LimbModel& model, const Eigen::MatrixXd& activity, double dt, Submodel input_kind) {
+  if (model.closed_loop()) {
+    if (input_kind != Submodel::full)
+      throw std::invalid_argument("simulate: a closed reflex loop is driven by muscle activity (full), not by joint torque");
+    ClosedLoopSimulation c = simulate_closed_loop(model, activity, dt);
+    Simulation s;
+    s.time_s = std::move(c.time_s);
+    s.activity = activity;
+    s.force_n = std::move(c.force_n);
+    s.torque_n_m = s.force_n * model.moment_arm_m.transpose();
+    s.displacement = std::move(c.displacement);
+    s.closed_loop = true;
+    s.delays_exact = c.delays_exact;
+    s.max_delay_rounding_s = c.max_delay_rounding_s;
+    return s;
+  }
   const StateSpace ss = state_space(model, input_kind);
   const Eigen::Index m = ss.b.cols();
   if (activity.cols() != m)

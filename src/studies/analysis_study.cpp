@@ -1,5 +1,7 @@
 #include "tremor/studies/analysis_study.hpp"
 
+#include "tremor/studies/closed_loop.hpp"
+
 #include "tremor/model/defaults.hpp"
 #include "tremor/response/modes.hpp"
 
@@ -357,7 +359,11 @@ CouplingAnalysis coupling_analysis(const StudyContext& c) {
 
 Sensitivity sensitivity_analysis(const StudyContext& c) {
   const StudyOptions& opt = c.opt;
-  auto variant = [&](const std::string& label, const LimbModel& m) { return summarise_variant(label, m, c.input, c.fref, opt.distal_dofs); };
+  // In closed loop a variant that destabilises the loop stops the study, with the reason.
+  auto variant = [&](const std::string& label, const LimbModel& m) {
+    refuse_unstable_loop(m, "sensitivity variant '" + label + "'");
+    return summarise_variant(label, m, c.input, c.fref, opt.distal_dofs);
+  };
   Sensitivity s;
   s.baseline.push_back(variant("default", c.model));
   if (!c.torque)  // the excitation time constants belong to the muscles
@@ -514,6 +520,7 @@ StudyResult run_study(const LimbModel& model, const StudyOptions& opt, const std
   if (wants(Analysis::coupling) || principles) { say("coupling analysis"); r.coupling = coupling_analysis(c); }
   if (wants(Analysis::sensitivity)) { say("sensitivity"); r.sensitivity = sensitivity_analysis(c); }
   if (principles) { say("principles"); check_principles(c, r); }
+  if (wants(Analysis::reflex) && model.feedback) { say("reflex loop: margins, open against closed loop"); r.reflex = reflex_analysis(model, opt); }
 
   if (!wants(Analysis::magnitude)) r.magnitude.reset();
   if (!wants(Analysis::magnitude_table)) r.table.reset();

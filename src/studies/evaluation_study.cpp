@@ -1,6 +1,7 @@
 #include "tremor/studies/evaluation_study.hpp"
 
 #include "tremor/problem/input_error.hpp"
+#include "tremor/studies/closed_loop.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -111,6 +112,14 @@ DesignAssessment assess_design(const InterventionProblem& p, const Evaluators& e
   d.label = subset.label;
   d.variable_labels = p.design.variable_labels();
   switch_on(p.design, subset, e.map.size(), d);
+  if (p.model.closed_loop()) {
+    // A design that destabilises the loop is refused before anything of it is evaluated.
+    const LimbModel loop = design_loop_model(e.map, d.x);
+    refuse_unstable_loop(loop, "design '" + d.label + "'");
+    const SpindleMargin margin = spindle_margin(loop);
+    d.reflex_margin = margin.margin;
+    d.reflex_margin_hz = margin.frequency_hz;
+  }
   d.objective = e.design.objective(d.x);
   d.objective_per_frequency = e.design.objective_per_frequency(d.x);
   d.tremor = tremor_per_output(e.map, d.x, e.per_dof, p.report_frequencies_hz);
@@ -141,10 +150,13 @@ double combine(const std::vector<double>& v, PostureCombination how) {
 
 double reduction_percent(double before, double after) { return before != 0 ? 100.0 * (1.0 - after / before) : std::nan(""); }
 
-EvaluationResult evaluate_problem(const InterventionProblem& p) {
-  if (p.design.interventions.empty())
-    throw InputError(p.path, "/interventions", "an \"interventions\" list with at least one intervention to evaluate", "none");
+EvaluationResult evaluate_problem(const InterventionProblem& problem) {
+  if (problem.design.interventions.empty())
+    throw InputError(problem.path, "/interventions", "an \"interventions\" list with at least one intervention to evaluate", "none");
+  InterventionProblem p = problem;
+  const LoopSetting loop = close_loop(p);
   EvaluationResult r = describe_problem(p);
+  r.loop = loop;
   const Evaluators evaluators(p, r.objective);
   const std::vector<double> posture_before = assess_baseline(p, evaluators, r);
   for (const DesignSubset& subset : design_subsets(p.design)) r.designs.push_back(assess_design(p, evaluators, subset, posture_before));

@@ -2,6 +2,10 @@
 
 #include "tremor/interventions/intervention.hpp"
 #include "tremor/objectives/tremor_objective.hpp"
+#include "tremor/response/stability.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 namespace tremor {
 
@@ -55,8 +59,88 @@ RankingStudy study_of_search(SearchResult search, const InterventionProblem& pro
   return st;
 }
 
+namespace {
+
+// Closed loop: a placement whose optimum destabilises the loop is not ranked (it is moved after
+// the ranked ones, keeping the order otherwise).
+void unrank_unstable(const InterventionProblem& closed, SearchResult& search) {
+  for (PlacementResult& p : search.placements) {
+    if (!p.ranked()) continue;
+    const DesignMap map(closed.model, p.design);
+    if (nyquist_count(design_loop_model(map, p.design.values())).stable()) continue;
+    p.feasible = false;
+    p.harmful = false;
+    p.tightest_constraint = "closed reflex loop unstable";
+  }
+  std::stable_partition(search.placements.begin(), search.placements.end(), [](const PlacementResult& p) { return p.ranked(); });
+}
+
+std::vector<LoopComparison> compare_loops(const InterventionProblem& closed, const LoopSetting& loop, const SearchResult& closed_search,
+                                          const SearchResult& open_search) {
+  std::vector<LoopComparison> out;
+  auto find = [](const SearchResult& s, const std::string& label) -> std::optional<std::size_t> {
+    for (std::size_t k = 0; k < s.placements.size(); ++k)
+      if (s.placements[k].label == label) return k;
+    return std::nullopt;
+  };
+  const SearchInputs inputs = search_inputs(closed);
+  auto add = [&](const std::string& label) {
+    LoopComparison c;
+    c.label = label;
+    c.closed = find(closed_search, label);
+    c.open = find(open_search, label);
+    if (c.open) {
+      const PlacementResult& o = open_search.placements[*c.open];
+      const Eigen::VectorXd x = o.design.values();
+      const DesignMap map(closed.model, o.design);
+      c.open_design_stable = nyquist_count(design_loop_model(map, x)).stable();
+      if (c.open_design_stable) {
+        const PostureSetEvaluator ev(inputs.models, o.design, inputs.objective, inputs.constraints, inputs.worst_case);
+        c.open_design_closed_reduction_percent = 100.0 * (1.0 - ev.objective(x) / closed_search.baseline_objective);
+        c.sign_changes = (o.reduction_percent > 0) != (c.open_design_closed_reduction_percent > 0);
+      } else {
+        c.open_design_closed_reduction_percent = std::nan("");
+      }
+    }
+    if (c.closed) {
+      const PlacementResult& p = closed_search.placements[*c.closed];
+      const DesignMap map(closed.model, p.design);
+      c.closed_design_margin = spindle_margin(design_loop_model(map, p.design.values())).margin;
+      c.margin_ratio = c.closed_design_margin / loop.margin.margin;
+      c.loses_margin = c.margin_ratio < 1.0;
+    }
+    out.push_back(c);
+  };
+  for (const PlacementResult& p : closed_search.placements)
+    if (p.ranked()) add(p.label);
+  for (const PlacementResult& p : open_search.placements)
+    if (p.ranked() && !find(closed_search, p.label).has_value()) add(p.label);
+  for (const PlacementResult& p : open_search.placements)
+    if (p.ranked() && find(closed_search, p.label) && !closed_search.placements[*find(closed_search, p.label)].ranked()) add(p.label);
+  return out;
+}
+
+}  // namespace
+
 RankingStudy run_ranking_study(const InterventionProblem& problem, const std::function<void(std::size_t, std::size_t)>& progress) {
-  return study_of_search(search_placements(search_inputs(problem), progress), problem);
+  if (!problem.loop.closed) return study_of_search(search_placements(search_inputs(problem), progress), problem);
+  InterventionProblem closed = problem;
+  const LoopSetting loop = close_loop(closed);
+  // Twice the placements: the closed loop, then the same search in open loop.
+  const std::size_t total = enumerate_placements(*problem.search).size();
+  auto closed_progress = [&](std::size_t done, std::size_t) { if (progress) progress(done, 2 * total); };
+  auto open_progress = [&](std::size_t done, std::size_t) { if (progress) progress(total + done, 2 * total); };
+  SearchResult closed_search = search_placements(search_inputs(closed), closed_progress);
+  unrank_unstable(closed, closed_search);
+  // The open loop has no reflex margin to keep.
+  InterventionProblem open = problem;
+  open.constraints.min_reflex_margin.reset();
+  SearchResult open_search = search_placements(search_inputs(open), open_progress);
+  RankingStudy st = study_of_search(std::move(closed_search), closed);
+  st.loop = loop;
+  st.comparison = compare_loops(closed, loop, st.search, open_search);
+  st.open_loop = std::move(open_search);
+  return st;
 }
 
 }  // namespace tremor

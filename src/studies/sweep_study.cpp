@@ -1,5 +1,7 @@
 #include "tremor/studies/sweep_study.hpp"
 
+#include "tremor/studies/closed_loop.hpp"
+
 #include "tremor/model/defaults.hpp"
 #include "tremor/response/frequency_response.hpp"
 
@@ -67,6 +69,8 @@ SweepResult run_sweep(const LimbModel& model, const TremorObjectiveSpec& objecti
         x << s * own;
         amounts_w.push_back(x(0));
         const LimbModel modified = map.apply_checked(x);
+        // In closed loop a cell whose change destabilises the loop stops the sweep, with the reason.
+        refuse_unstable_loop(modified, "sweep: " + r.kinds[kind] + " at " + where[w] + ", scale " + std::to_string(s).substr(0, 5));
         const Eigen::MatrixXd t = tremor_per_output(modified, per_dof, r.frequencies_hz);
         std::vector<std::vector<double>> per_f;
         for (Eigen::Index f = 0; f < nf; ++f) {
@@ -204,7 +208,11 @@ SweepStudy study_of_sweep(SweepResult sweep, const InterventionProblem& problem)
 }
 
 SweepStudy run_sweep_study(const InterventionProblem& problem) {
-  return study_of_sweep(run_sweep(problem.model, problem.objective, problem.sweep), problem);
+  InterventionProblem p = problem;
+  const LoopSetting loop = close_loop(p);
+  SweepStudy st = study_of_sweep(run_sweep(p.model, p.objective, p.sweep), p);
+  st.loop = loop;
+  return st;
 }
 
 }  // namespace tremor

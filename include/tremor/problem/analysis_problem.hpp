@@ -17,8 +17,12 @@
 namespace tremor {
 
 /// The analyses of the study, in report order.
-enum class Analysis { time_domain, impulse, magnitude, phasors, magnitude_table, top_contributors, coupling, sensitivity, principles };
+enum class Analysis { time_domain, impulse, magnitude, phasors, magnitude_table, top_contributors, coupling, sensitivity, principles, reflex };
+/// The analyses of the paper, the default of a model without feedback.
 std::vector<Analysis> all_analyses();
+/// Those and the reflex loop's (open against closed loop, the margins): the default of a model
+/// with a feedback block, and every name a problem may list.
+std::vector<Analysis> known_analyses();
 Analysis parse_analysis(const std::string& name);  ///< throws std::invalid_argument
 std::string to_string(Analysis analysis);
 

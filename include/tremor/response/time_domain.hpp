@@ -50,10 +50,16 @@ void check_time_grid(double duration_s, double dt_s);
 double impulse_duration_s(const LimbModel& model, const ImpulseOptions& options);
 
 /// Responses of every DOF to a unit impulse in each input (a muscle's activity, or a DOF's torque).
+/// A closed-loop model: by simulation with the delays rounded (ImpulseResponses::closed_loop).
 struct ImpulseResponses {
   Eigen::VectorXd time_s;                    ///< T samples from 0
   std::vector<Eigen::MatrixXd> displacement; ///< [input]: T x n (rad per a.u. s, or per N m s)
   Eigen::MatrixXd settling_time_s;           ///< n x inputs, 2% settling time of each pair
+  /// A closed reflex loop (LimbModel::closed_loop()): each impulse is a triangle of unit area and
+  /// width dt, and the delays are rounded to the step (simulate_closed_loop()).
+  bool closed_loop = false;
+  bool delays_exact = true;          ///< every delay a whole number of steps
+  double max_delay_rounding_s = 0;   ///< largest |rounded - exact| delay (s)
 };
 /// Throws GridError (check_time_grid) for a record it cannot sample.
 ImpulseResponses impulse_responses(const LimbModel& model, const ImpulseOptions& options = {});
@@ -69,6 +75,10 @@ struct Simulation {
   Eigen::MatrixXd force_n;       ///< T x m (N); T x 0 for a torque-driven simulation
   Eigen::MatrixXd torque_n_m;    ///< T x n (N m)
   Eigen::MatrixXd displacement;  ///< T x n (rad)
+  /// A closed reflex loop: simulated by simulate_closed_loop(), the delays rounded to the step.
+  bool closed_loop = false;
+  bool delays_exact = true;          ///< every delay a whole number of steps
+  double max_delay_rounding_s = 0;   ///< largest |rounded - exact| delay (s)
 };
 
 /// Response from rest to an input record (T x inputs, samples dt apart, linear in between):

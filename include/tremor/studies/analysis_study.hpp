@@ -7,7 +7,9 @@
 #include "tremor/problem/analysis_problem.hpp"
 #include "tremor/response/frequency_response.hpp"
 #include "tremor/response/input_signals.hpp"
+#include "tremor/response/stability.hpp"
 #include "tremor/response/time_domain.hpp"
+#include "tremor/studies/closed_loop.hpp"
 #include "tremor/studies/principles.hpp"
 
 #include <Eigen/Core>
@@ -136,6 +138,31 @@ struct PrincipleEvidence {
   int all_distal_frequencies = 0, band_frequencies = 0;
 };
 
+/// The reflex loop of a model with feedback (Syndergaard et al. 2025): its spindle-gain margin in
+/// every posture with tendon organs off and on (exact delays, and Pade approximations beside
+/// them), and the open loop against the closed loop at fractions of the margin.
+struct ReflexMarginRow {
+  std::string label;       ///< the model, or a posture of the sensitivity
+  bool tendon_organs = false;
+  SpindleMargin margin;    ///< exact delays
+  double pade_first = 0, pade_second = 0;  ///< the same with first- and second-order Pade delays
+};
+struct ReflexScaling {
+  double margin_fraction = 0;   ///< kP as a fraction of the margin (0: the open loop)
+  double spindle_scale = 0;     ///< kP
+  bool tendon_organs = false;
+  std::vector<Eigen::MatrixXd> magnitude;  ///< [frequency] n x m, |G| over ReflexAnalysis::frequencies_hz
+  Eigen::VectorXd summed_at_reference;     ///< per DOF: sum over muscles of |G| at the reference frequency (rad)
+  std::vector<PrincipleCheck> principles;  ///< principles 1-4 on the closed loop (empty for the open loop)
+};
+struct ReflexAnalysis {
+  /// The largest stable scaling the source's scripts use (posture 1), c_max, beside ours.
+  double published_c_max = 0.5648820567630239;
+  std::vector<ReflexMarginRow> margins;
+  std::vector<double> frequencies_hz;       ///< 0-12 Hz
+  std::vector<ReflexScaling> scalings;      ///< 0, 25, 50, 75% of the margin, tendon organs off then on
+};
+
 struct StudyResult {
   StudyOptions options;
   std::string model_name;
@@ -148,6 +175,9 @@ struct StudyResult {
   std::optional<TopContributors> top;
   std::optional<CouplingAnalysis> coupling;
   std::optional<Sensitivity> sensitivity;
+  std::optional<ReflexAnalysis> reflex;
+  /// The loop the study ran in (closed_loop.hpp): open unless the problem closed it (the CLI sets it).
+  LoopSetting loop;
   std::vector<PrincipleCheck> principles;  ///< 1-4, when the principles analysis was run
   PrincipleEvidence principle_evidence;
 };
@@ -160,6 +190,9 @@ StudyResult run_study(const LimbModel& model, const StudyOptions& options,
 
 /// Index of the DOF of each input's largest |moment arm| (identity for torque input).
 std::vector<Eigen::Index> primary_dof(const LimbModel& model, Submodel input);
+/// The reflex analysis of a model with feedback (its tendon-organ scale and kP are ignored: both
+/// are varied), on `options`' postures too. In analysis_reflex.cpp.
+ReflexAnalysis reflex_analysis(const LimbModel& model, const StudyOptions& options);
 /// Complex Fourier coefficients c_h (h = 1..H) of one period: a(t) = c_0 + sum_h 2 Re(c_h e^{j h w t}).
 /// The amplitude of harmonic h is 2 |c_h|.
 Eigen::VectorXcd pulse_harmonics(const PulseTrain& train, int harmonics, int samples_per_period = 8192);

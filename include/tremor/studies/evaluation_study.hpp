@@ -8,6 +8,7 @@
 #include "tremor/interventions/intervention.hpp"
 #include "tremor/objectives/tremor_objective.hpp"
 #include "tremor/problem/intervention_problem.hpp"
+#include "tremor/studies/closed_loop.hpp"
 
 #include <Eigen/Core>
 
@@ -45,6 +46,8 @@ struct DesignAssessment {
   double added_mass_kg = 0, weakness_n = 0;
   std::vector<PostureOutcome> postures;     ///< the problem's postures (empty when none)
   double robust_before = 0, robust_after = 0;  ///< postures combined (mean or worst)
+  /// Closed loop: the design's spindle-gain margin and the frequency where it is lost (Hz).
+  double reflex_margin = 0, reflex_margin_hz = 0;
 };
 
 struct EvaluationResult {
@@ -65,6 +68,8 @@ struct EvaluationResult {
   /// (DesignMap::augmented_model), for the time-domain commands (`tremor evaluate` writes it as
   /// designed_model.json).
   std::optional<LimbModel> designed_model;
+  /// The loop the evaluation ran with (closed_loop.hpp); open unless the problem closes it.
+  LoopSetting loop;
 };
 
 /// Evaluates the problem's interventions (all together, then each alone when there are several)

@@ -5,6 +5,7 @@
 
 #include "tremor/optimise/placement_search.hpp"
 #include "tremor/problem/intervention_problem.hpp"
+#include "tremor/studies/closed_loop.hpp"
 
 #include <Eigen/Core>
 
@@ -26,6 +27,24 @@ struct AbsorberSummary {
   double max_stroke = 0;       ///< the largest stroke over the objective's frequencies (mm or degrees)
 };
 
+/// A placement of the closed-loop ranking beside the same placement optimised in open loop.
+struct LoopComparison {
+  std::string label;
+  std::optional<std::size_t> closed;  ///< index into RankingStudy::search.placements
+  std::optional<std::size_t> open;    ///< index into RankingStudy::open_loop->placements
+  /// The open-loop optimum judged in closed loop: its reduction of the closed-loop objective (%),
+  /// NaN when that design destabilises the loop (open_design_stable false).
+  double open_design_closed_reduction_percent = 0;
+  bool open_design_stable = true;
+  /// The closed-loop optimum's spindle-gain margin, and as a factor of the model's own margin.
+  double closed_design_margin = 0, margin_ratio = 1;
+  /// The benefit changes sign: the open-loop optimum lowers tremor in open loop but raises it in
+  /// closed loop, or the other way round.
+  bool sign_changes = false;
+  /// The closed-loop optimum leaves less spindle-gain margin than the limb without it.
+  bool loses_margin = false;
+};
+
 struct RankingStudy {
   SearchResult search;
   /// Index into search.placements of the best placement: the first (best-ranked) one that is
@@ -43,6 +62,12 @@ struct RankingStudy {
   /// (DesignMap::augmented_model), for the time-domain commands (`tremor optimise` writes it as
   /// best_model.json).
   std::optional<LimbModel> best_model;
+  /// Closed loop: the loop, the same search in open loop, and each placement side by side (in the
+  /// closed-loop ranking's order, then the placements only the open loop ranked). A closed-loop
+  /// optimum that destabilises the loop is not ranked (its status says why).
+  LoopSetting loop;
+  std::optional<SearchResult> open_loop;
+  std::vector<LoopComparison> comparison;
 
   const PlacementResult* best_placement() const { return best ? &search.placements[*best] : nullptr; }
 };

@@ -6,6 +6,7 @@
 #include "tremor/model/limb_model.hpp"
 #include "tremor/objectives/tremor_objective.hpp"
 #include "tremor/problem/intervention_problem.hpp"
+#include "tremor/studies/closed_loop.hpp"
 #include "tremor/studies/principles.hpp"
 
 #include <Eigen/Core>
@@ -85,6 +86,7 @@ struct SweepStudy {
   std::vector<SweepPrinciple> principles;  ///< 5, then 6
   /// [kind][where]: the DOF's own diagonal I, D or K, or the reference mass for the hand mass.
   std::vector<std::vector<double>> own_diagonal;
+  LoopSetting loop;  ///< open unless the problem closes the reflex loop
 };
 
 /// Runs the problem's sweep on its model and objective and derives everything above.
