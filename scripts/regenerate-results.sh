@@ -5,11 +5,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh tremor >/dev/null
 t=build/tremor
-for p in corie2019 davidson2017 postures; do $t analyse "problems/$p.json" --out "results/$p" --force --quiet; done
+for p in corie2019 davidson2017 postures reflex; do $t analyse "problems/$p.json" --out "results/$p" --force --quiet; done
 $t sweep problems/principles56.json --out results/principles56 --force --quiet
 $t evaluate problems/evaluate_example.json --out results/evaluate_example --force --quiet
 $t evaluate problems/orthosis_cuffs.json --out results/orthosis_cuffs --force --quiet
-for p in default inertia stiffness_orthosis utensil toxin robust_postures nlopt_vs_ipopt absorber absorber_gebai; do
+for p in default inertia stiffness_orthosis utensil toxin robust_postures nlopt_vs_ipopt absorber absorber_gebai default_reflex; do
   $t optimise "problems/$p.json" --out "results/$p" --force --quiet
 done
 echo "regenerated: $(ls results | tr '\n' ' ')"

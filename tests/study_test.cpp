@@ -189,7 +189,7 @@ TEST_CASE("analysis.json of the shipped study validates against its schema and m
   broken = fresh;
   broken["principles"][0]["holds"] = "yes";
   CHECK_THAT(test::schema_violation(schema, broken), Catch::StartsWith("/principles/0/holds: expected type \"boolean\""));
-  for (const char* name : {"corie2019", "davidson2017", "postures"}) {
+  for (const char* name : {"corie2019", "davidson2017", "postures", "reflex"}) {
     const std::string committed_path = test::source_path(std::string("results/") + name + "/analysis.json");
     INFO(committed_path);
     REQUIRE(std::filesystem::exists(committed_path));

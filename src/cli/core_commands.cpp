@@ -7,9 +7,15 @@
 #include "tremor/response/modes.hpp"
 #include "tremor/response/time_domain.hpp"
 #include "tremor/response/input_signals.hpp"
+#include "tremor/response/reflex_loop.hpp"
+#include "tremor/response/stability.hpp"
+#include "tremor/studies/closed_loop.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <optional>
 
 namespace tremor::cli {
 
@@ -44,12 +50,68 @@ void check_record(double duration_s, double dt_s, const CLI::Option& dt, const C
   }
 }
 
+/// --loop, --spindle-scale, --margin-fraction, --tendon-organs: how a core command closes the
+/// model's reflex loop (a model file may also carry "loop": "closed" in its feedback block).
+struct LoopOptions {
+  std::string loop, tendon_organs = "on";
+  double spindle_scale = -1, margin_fraction = -1;
+};
+
+void add_loop_options(CLI::App* sub, LoopOptions& o) {
+  sub->add_option("--loop", o.loop, "open or closed: close the model's reflex loop (its feedback block; Syndergaard et al. 2025, exact delays)");
+  sub->add_option("--spindle-scale", o.spindle_scale, "With --loop closed: the spindle gain scale kP (below the model's margin)")
+      ->check(non_negative_number("a non-negative spindle scale"));
+  sub->add_option("--margin-fraction", o.margin_fraction, "With --loop closed: kP as this fraction of the model's spindle-gain margin (in [0, 1))")
+      ->check(non_negative_number("a fraction in [0, 1)"));
+  sub->add_option("--tendon-organs", o.tendon_organs, "With --loop closed: on (default) or off");
+}
+
+/// The model as the options say: as loaded unless --loop is given; `setting` receives the loop.
+LimbModel with_loop_options(LimbModel model, const LoopOptions& o, const std::string& model_path, LoopSetting& setting) {
+  setting = LoopSetting{};
+  const bool scale_given = o.spindle_scale >= 0 || o.margin_fraction >= 0;
+  if (o.loop.empty()) {
+    if (scale_given) throw UsageError("--spindle-scale, --margin-fraction: expected --loop closed beside them, found no --loop");
+    if (model.closed_loop()) {
+      setting.closed = true;
+      setting.spindle_scale = model.feedback->spindle_scale;
+      setting.tendon_organ_scale = model.feedback->gto_scale;
+      setting.margin = spindle_margin(with_loop(model, true, 0.0, model.feedback->gto_scale));
+      refuse_unstable_loop(model, "model " + model_path);
+    }
+    return model;
+  }
+  if (o.loop != "open" && o.loop != "closed") throw UsageError("--loop: expected open or closed, found '" + o.loop + "'");
+  if (o.loop == "open") {
+    if (scale_given) throw UsageError("--spindle-scale, --margin-fraction: expected --loop closed beside them, found --loop open");
+    if (model.feedback) model.feedback->closed = false;
+    return model;
+  }
+  if (!model.feedback) throw UsageError("--loop: expected a model with a feedback block to close, found none in " + model_path);
+  if ((o.spindle_scale >= 0) == (o.margin_fraction >= 0))
+    throw UsageError("--loop closed: expected exactly one of --spindle-scale and --margin-fraction, found " +
+                     std::string(scale_given ? "both" : "neither"));
+  if (o.margin_fraction >= 1) throw UsageError("--margin-fraction: expected a fraction below 1, found " + grid_number(o.margin_fraction));
+  if (o.tendon_organs != "on" && o.tendon_organs != "off") throw UsageError("--tendon-organs: expected on or off, found '" + o.tendon_organs + "'");
+  LoopSpec spec;
+  spec.closed = true;
+  if (o.spindle_scale >= 0) spec.spindle_scale = o.spindle_scale;
+  if (o.margin_fraction >= 0) spec.margin_fraction = o.margin_fraction;
+  spec.tendon_organ_scale = o.tendon_organs == "on" ? 1.0 : 0.0;
+  try {
+    return close_loop(model, spec, model_path, setting);
+  } catch (const InputError& e) {
+    throw UsageError((o.spindle_scale >= 0 ? "--spindle-scale: expected " : "--margin-fraction: expected ") + e.expected() + ", found " + e.found());
+  }
+}
+
 }  // namespace
 
 Command add_response(CLI::App& app) {
   struct Opts {
     std::string model, band, submodel = "full", format = "json", out;
     std::vector<double> freqs;
+    LoopOptions loop;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("response", "Frequency response G(jw) of a limb model or one of its submodels:\n"
@@ -61,17 +123,23 @@ Command add_response(CLI::App& app) {
   sub->add_option("--submodel", o->submodel,
                   "full (activity->displacement, 7x15), excitation (activity->force, 15x15 diagonal),\n"
                   "geometry (force->torque, M), impedance (torque->displacement, 7x7),\n"
-                  "force (force->displacement)")->capture_default_str();
+                  "force (force->displacement), loop (the reflex loop transfer L, 7x7),\n"
+                  "sensitivity ((I + L)^-1, 7x7); in closed loop full, excitation, impedance and force are the closed loop's")->capture_default_str();
   sub->add_option("--format", o->format, "json or csv")->capture_default_str();
   sub->add_option("--out", o->out, "Output file (default: standard output)");
+  add_loop_options(sub, o->loop);
   return {sub, [o]() {
             check_format(o->format, {"json", "csv"});
-            const Submodel submodel = named_value("--submodel", "one of full, excitation, geometry, impedance, force", o->submodel, parse_submodel);
+            const Submodel submodel =
+                named_value("--submodel", "one of full, excitation, geometry, impedance, force, loop, sensitivity", o->submodel, parse_submodel);
             for (double f : o->freqs)
               if (f > defaults::max_frequency_hz)
                 throw UsageError("--freq: expected a frequency of at most " + defaults::max_frequency_text() + ", found " +
                                  grid_number(f));
-            const LimbModel model = load_model(o->model);
+            LoopSetting loop;
+            const LimbModel model = with_loop_options(load_model(o->model), o->loop, o->model, loop);
+            if ((submodel == Submodel::loop || submodel == Submodel::sensitivity) && !model.feedback)
+              throw UsageError("--submodel: expected a model with a feedback block for " + o->submodel + ", found none in " + o->model);
             std::vector<double> freqs = o->freqs;
             if (!o->band.empty()) {
               const auto grid = parse_band(o->band);
@@ -86,7 +154,7 @@ Command add_response(CLI::App& app) {
 }
 
 Command add_modes(CLI::App& app) {
-  struct Opts { std::string model, format = "text", out; double max_hz = 30.0; };
+  struct Opts { std::string model, format = "text", out; double max_hz = 30.0; LoopOptions loop; };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("modes", "Natural frequencies and damping ratios of the impedance block, and the\n"
                                               "frequency of the magnitude peak of each of the DOF x muscle pairs.");
@@ -96,6 +164,7 @@ Command add_modes(CLI::App& app) {
       ->capture_default_str()
       ->check(positive_number("a positive frequency (Hz)"));
   sub->add_option("--out", o->out, "Output file (default: standard output)");
+  add_loop_options(sub, o->loop);
   return {sub, [o]() {
             check_format(o->format, {"text", "json"});
             ResonanceOptions ro;
@@ -106,16 +175,19 @@ Command add_modes(CLI::App& app) {
               throw UsageError("--max-freq: expected " + e.expected() + " (a search every " + grid_number(ro.grid_step_hz) + " Hz), found " +
                                e.found());
             }
-            const LimbModel model = load_model(o->model);
+            LoopSetting loop;
+            const LimbModel model = with_loop_options(load_model(o->model), o->loop, o->model, loop);
             const ImpedanceModes modes = impedance_modes(model);
             const Eigen::MatrixXd res = resonance_frequencies(model, Submodel::full, ro);
-            emit(o->out, o->format == "json" ? modes_json(model, modes, res) : modes_text(model, modes, res));
+            std::optional<ClosedLoopModes> closed;
+            if (loop.closed) closed = ClosedLoopModes{loop.spindle_scale, loop.tendon_organ_scale, loop.margin, nyquist_count(model)};
+            emit(o->out, o->format == "json" ? modes_json(model, modes, res, closed) : modes_text(model, modes, res, closed));
             return 0;
           }};
 }
 
 Command add_impulse(CLI::App& app) {
-  struct Opts { std::string model, format = "json", out; double dt = 1e-3, duration = 0; };
+  struct Opts { std::string model, format = "json", out; double dt = 1e-3, duration = 0; LoopOptions loop; };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("impulse", "Impulse responses of every DOF to each muscle, and their 2% settling times\n"
                                                 "(the time after which |y| stays below 2% of its peak).");
@@ -126,9 +198,11 @@ Command add_impulse(CLI::App& app) {
                        ->capture_default_str()
                        ->check(non_negative_number("a non-negative duration (s)"));
   sub->add_option("--out", o->out, "Output file (default: standard output)");
+  add_loop_options(sub, o->loop);
   return {sub, [o, dt, duration]() {
             check_format(o->format, {"json", "csv"});
-            const LimbModel model = load_model(o->model);
+            LoopSetting loop;
+            const LimbModel model = with_loop_options(load_model(o->model), o->loop, o->model, loop);
             ImpulseOptions io;
             io.dt_s = o->dt;
             io.duration_s = o->duration;
@@ -144,6 +218,7 @@ Command add_simulate(CLI::App& app) {
     std::string model, out, input = "triangle";
     std::vector<std::string> muscles;
     double freq = 5.0, width = 0.110, duration = 3.0, dt = 1e-3, amplitude = 1.0;
+    LoopOptions loop;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("simulate", "Time-domain response from rest to a tremorogenic pulse train in one or more muscles:\n"
@@ -163,6 +238,7 @@ Command add_simulate(CLI::App& app) {
                        ->check(positive_number("a positive duration (s)"));
   auto* dt = sub->add_option("--dt", o->dt, "Time step (s)")->capture_default_str()->check(positive_number("a positive time step (s)"));
   sub->add_option("--out", o->out, "CSV output file (default: standard output)");
+  add_loop_options(sub, o->loop);
   return {sub, [o, dt, duration]() {
             PulseTrain train;
             train.shape = named_value("--input", "one of triangle, rectangle, squared_sine, double_squared_sine, sine", o->input, parse_pulse_shape);
@@ -177,7 +253,8 @@ Command add_simulate(CLI::App& app) {
               throw UsageError("--freq: expected a frequency below half the sampling rate of --dt (" + grid_number(0.5 / o->dt) +
                                " Hz), found " + grid_number(o->freq));
             interpret_value([&] { train.check(); });
-            const LimbModel model = load_model(o->model);
+            LoopSetting loop;
+            const LimbModel model = with_loop_options(load_model(o->model), o->loop, o->model, loop);
             for (const auto& name : o->muscles) {
               const auto names = model.muscle_names();
               if (name != "all" && std::find(names.begin(), names.end(), name) == names.end()) {
@@ -194,6 +271,13 @@ Command add_simulate(CLI::App& app) {
               else activity.col(model.muscle_index(name)) = a;
             }
             const Simulation sim = simulate(model, activity, o->dt);
+            if (sim.closed_loop && !o->out.empty())
+            {
+              char line[128];
+              std::snprintf(line, sizeof line, "simulate: closed reflex loop, delays rounded to the time step (largest rounding %.3f ms)\n",
+                            1000 * sim.max_delay_rounding_s);
+              std::cerr << line;
+            }
             emit(o->out, simulation_csv(model, sim));
             return 0;
           }};

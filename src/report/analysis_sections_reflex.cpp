@@ -27,7 +27,7 @@ std::string scaling_label(const ReflexScaling& s) {
 // Every pair's magnitude for every scaling: one row per frequency, tendon organs and fraction.
 DataFile reflex_magnitude_data(const Context& c, const ReflexAnalysis& r) {
   std::ostringstream s;
-  s.precision(10);
+  s.precision(6);
   s << "tendon_organs,margin_fraction,spindle_scale,frequency_hz";
   for (std::size_t i = 0; i < c.n; ++i)
     for (std::size_t k = 0; k < c.p; ++k) s << "," << csv_label(c.pair(k, i));

@@ -8,6 +8,7 @@
 namespace tremor {
 
 using report_detail::to_json;
+using report_detail::number_json;
 using ojson = report_detail::Json;
 
 std::string response_json(const LimbModel& model, const FrequencySweep& s) {
@@ -46,7 +47,8 @@ std::string response_csv(const LimbModel& model, const FrequencySweep& s) {
   return csv_table({"frequency_hz", "output", "input", "magnitude", "phase_deg", "real", "imag"}, rows);
 }
 
-std::string modes_json(const LimbModel& model, const ImpedanceModes& modes, const Eigen::MatrixXd& resonance) {
+std::string modes_json(const LimbModel& model, const ImpedanceModes& modes, const Eigen::MatrixXd& resonance,
+                       const std::optional<ClosedLoopModes>& closed) {
   ojson j;
   j["model"] = model.name;
   j["dofs"] = model.dof_names;
@@ -58,11 +60,34 @@ std::string modes_json(const LimbModel& model, const ImpedanceModes& modes, cons
   j["natural_frequencies_hz"] = to_json(modes.natural_frequencies_hz);
   j["damping_ratios"] = to_json(modes.damping_ratios);
   j["resonance_hz"] = to_json(resonance);
+  if (closed)
+    j["reflex_loop"] = {{"spindle_scale", closed->spindle_scale},
+                        {"tendon_organ_scale", closed->tendon_organ_scale},
+                        {"margin", number_json(closed->margin.margin)},
+                        {"margin_frequency_hz", number_json(closed->margin.frequency_hz)},
+                        {"margin_confirmed", closed->margin.confirmed()},
+                        {"unstable_poles", closed->count.unstable_poles},
+                        {"modes_are_of", "the limb's impedance block (the closed loop with delays has infinitely many poles)"},
+                        {"resonances_are_of", "the closed loop's |G|"}};
   return j.dump(1) + "\n";
 }
 
-std::string modes_text(const LimbModel& model, const ImpedanceModes& modes, const Eigen::MatrixXd& resonance) {
-  std::string out = "Impedance modes of " + model.name + " (det(I s^2 + D s + K) = 0):\n";
+std::string modes_text(const LimbModel& model, const ImpedanceModes& modes, const Eigen::MatrixXd& resonance,
+                       const std::optional<ClosedLoopModes>& closed) {
+  std::string out;
+  if (closed) {
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "Reflex loop closed: spindle scale kP = %.6g, tendon organs %s. Spindle-gain margin of the limb: kP = %.6g, lost at "
+                  "%.4f Hz (%s by the Nyquist count); at this kP %d closed-loop poles in the right half-plane (%s).\n"
+                  "The modes below are the limb's impedance block (with delays the closed loop has infinitely many poles); the "
+                  "resonances are those of the closed loop's |G|.\n\n",
+                  closed->spindle_scale, closed->tendon_organ_scale > 0 ? "on" : "off", closed->margin.margin, closed->margin.frequency_hz,
+                  closed->margin.confirmed() ? "confirmed" : "not confirmed", closed->count.unstable_poles,
+                  closed->count.stable() ? "stable" : "unstable");
+    out += line;
+  }
+  out += "Impedance modes of " + model.name + " (det(I s^2 + D s + K) = 0):\n";
   out += "  mode  natural_Hz  damping_ratio\n";
   for (Eigen::Index r = 0; r < modes.poles.size(); ++r) {
     char line[96];
@@ -98,6 +123,10 @@ std::string impulse_json(const LimbModel& model, const ImpulseResponses& imp) {
   j["dt_s"] = imp.time_s.size() > 1 ? imp.time_s(1) - imp.time_s(0) : 0.0;
   j["duration_s"] = imp.time_s.size() ? imp.time_s(imp.time_s.size() - 1) : 0.0;
   j["settling_time_s"] = to_json(imp.settling_time_s);
+  if (imp.closed_loop) {
+    j["delays"] = "closed reflex loop: delays rounded to the time step; each impulse a triangle of unit area and width dt";
+    j["max_delay_rounding_s"] = imp.max_delay_rounding_s;
+  }
   return j.dump(1) + "\n";
 }
 

@@ -358,6 +358,7 @@ std::string constraints_paragraph(const ConstraintSpec& spec) {
   if (spec.max_weakness_n) cons.push_back("weakness (peak force removed, sum of r_k C_k) at most " + sig(*spec.max_weakness_n) + " N");
   if (spec.max_stroke_mm) cons.push_back("a translational absorber's stroke (its motion relative to its attachment) at most " + sig(*spec.max_stroke_mm) + " mm");
   if (spec.max_stroke_deg) cons.push_back("a rotational absorber's stroke at most " + sig(*spec.max_stroke_deg) + " degrees");
+  if (spec.min_reflex_margin) cons.push_back("the closed loop keeps a spindle-gain margin of at least " + sig(*spec.min_reflex_margin) + " times kP");
   return "**Constraints:** " + (cons.empty() ? std::string("none") : join(cons, "; ")) + ".";
 }
 
@@ -369,6 +370,17 @@ Section introduction(const EvaluationResult& r) {
   s.text("**Objective:** " + objective_text(r.objective, r.muscles) + ". Baseline value **" + sig(r.baseline_objective, 4) + " " +
          unit_of(r.objective) + "**.");
   s.text(constraints_paragraph(r.constraint_spec));
+  if (r.loop.closed) {
+    std::string margins;
+    for (const DesignAssessment& d : r.designs)
+      margins += (margins.empty() ? "" : "; ") + d.label + " " + sig(d.reflex_margin, 4) + " (lost at " + sig(d.reflex_margin_hz, 3) + " Hz)";
+    s.text("**Reflex loop:** closed (muscle spindles and tendon organs of Syndergaard et al. 2025, exact delays), spindle scale kP = " +
+           sig(r.loop.spindle_scale, 4) +
+           (r.loop.margin_fraction ? " (" + sig(100 * *r.loop.margin_fraction, 3) + "% of the limb's margin)" : std::string()) +
+           ", tendon organs " + (r.loop.tendon_organ_scale > 0 ? "on" : "off") + ". The limb's spindle-gain margin is " +
+           sig(r.loop.margin.margin, 4) + " (lost at " + sig(r.loop.margin.frequency_hz, 3) + " Hz); with each design: " + margins +
+           ". Every tremor below is the closed loop's; a design that destabilised the loop would have been refused.");
+  }
   s.text("Tremor is reported over " + band_text(r.report_frequencies_hz) + "; the band mean is the mean over those frequencies. " +
          "A constraint value c is met when c ≤ " + sig(r.constraint_spec.tolerance, 3) +
              " (the problem's tolerance, in the constraint's own units): satisfied below −" + sig(r.constraint_spec.tolerance, 3) +

@@ -358,6 +358,10 @@ std::string intro_markdown(const SweepContext& c) {
   md << "# Where adding inertia, damping or stiffness helps and where it hurts: " << problem.name << "\n\n";
   md << "Model **" << problem.model.name << "** (" << problem.model_path << "), problem " << problem.path << ". Written by `tremor sweep`.\n\n";
   if (!problem.description.empty()) md << problem.description << "\n\n";
+  if (c.st.loop.closed)
+    md << "**Reflex loop:** closed (Syndergaard et al. 2025, exact delays), spindle scale kP = " << sig(c.st.loop.spindle_scale, 4)
+       << ", tendon organs " << (c.st.loop.tendon_organ_scale > 0 ? "on" : "off") << "; the limb's spindle-gain margin is "
+       << sig(c.st.loop.margin.margin, 4) << ". Every ratio below is the closed loop's; every addition was checked to keep the loop stable.\n\n";
   md << "**What was computed.** Each addition is made on its own";
   if (!c.joint_kinds.empty()) {
     std::vector<std::string> scales;

@@ -95,9 +95,9 @@ NyquistCount nyquist_count(const LimbModel& model) {
     ++out.samples;
     return return_difference(model, w, kp);
   };
-  // [0, tail] in 2000 intervals to start with, each refined until its turn is small and its
+  // [0, tail] in 400 intervals to start with, each refined until its turn is small and its
   // midpoint agrees (stability.hpp).
-  const int intervals = 2000;
+  const int intervals = 400;
   const double narrowest = 1e-9 * tail;
   double turn = 0;
   Complex previous = value(0.0);
@@ -191,9 +191,34 @@ SpindleMargin spindle_margin(const LimbModel& model) {
     if (previous(i).real() < 0 && std::abs(previous(i).imag()) <= 1e-12 * std::abs(previous(i)))
       out.crossings.push_back({0.0, -1.0 / previous(i).real()});
   double w_prev = 0.0;
+  // The step adapts: a step is taken when every eigenvalue moves by less than 5% of its size (or
+  // of a thousandth of the largest) and by less than a third of its distance to the others, so
+  // that "the nearest one" follows each locus; it is halved until it does (down to 1e-4 Hz) and
+  // grown by half again after an easy step, up to 0.25 Hz.
+  double h = step;
+  const double h_min = angular_frequency(1e-4), h_max = angular_frequency(0.25);
   for (long i = 1;; ++i) {
-    const double w = step * static_cast<double>(i);
-    const Eigen::VectorXcd now = unit_loop_eigenvalues(model, w);
+    Eigen::VectorXcd now;
+    double w = w_prev + h;
+    double worst = 0;
+    for (;;) {
+      w = w_prev + h;
+      now = unit_loop_eigenvalues(model, w);
+      const double largest = previous.cwiseAbs().maxCoeff();
+      worst = 0;
+      bool ambiguous = false;
+      for (Eigen::Index e = 0; e < previous.size(); ++e) {
+        const Complex a = previous(e), b = nearest(now, a);
+        double other = std::numeric_limits<double>::infinity();
+        for (Eigen::Index d = 0; d < previous.size(); ++d)
+          if (d != e) other = std::min(other, std::abs(previous(d) - a));
+        const double move = std::abs(b - a);
+        worst = std::max(worst, move / std::max(std::abs(a), 1e-3 * largest));
+        if (move > other / 3) ambiguous = true;
+      }
+      if ((worst < 0.05 && !ambiguous) || h <= h_min) break;
+      h = std::max(0.5 * h, h_min);
+    }
     // Each eigenvalue of the previous frequency continues as the nearest one now.
     for (Eigen::Index e = 0; e < previous.size(); ++e) {
       const Complex a = previous(e), b = nearest(now, a);
@@ -218,6 +243,7 @@ SpindleMargin spindle_margin(const LimbModel& model) {
     }
     previous = now;
     w_prev = w;
+    if (worst < 0.01) h = std::min(1.5 * h, h_max);
     if (w > bound.monotone_from) {
       const double b = bound.loop(w, 1.0);
       if (b < 1e-3 || b * best_gain() < 1.0) break;

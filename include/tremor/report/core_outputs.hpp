@@ -5,8 +5,10 @@
 #include "tremor/model/limb_model.hpp"
 #include "tremor/response/frequency_response.hpp"
 #include "tremor/response/modes.hpp"
+#include "tremor/response/stability.hpp"
 #include "tremor/response/time_domain.hpp"
 
+#include <optional>
 #include <string>
 
 namespace tremor {
@@ -19,10 +21,24 @@ std::string response_csv(const LimbModel& model, const FrequencySweep& sweep);
 
 /// Keys: model, dofs, muscles, poles (re, im), natural_frequencies_hz, damping_ratios,
 /// resonance_hz [dof][muscle].
-std::string modes_json(const LimbModel& model, const ImpedanceModes& modes, const Eigen::MatrixXd& resonance_hz);
-std::string modes_text(const LimbModel& model, const ImpedanceModes& modes, const Eigen::MatrixXd& resonance_hz);
+/// A closed-loop model's reflex loop for `tremor modes`: its scales, the spindle-gain margin of
+/// the limb (with its tendon organs) and the Nyquist count at its kP. The modes themselves are
+/// the limb's impedance block (the reflexes' delays give the closed loop infinitely many poles);
+/// the resonances are the closed-loop |G|'s peaks.
+struct ClosedLoopModes {
+  double spindle_scale = 0, tendon_organ_scale = 0;
+  SpindleMargin margin;
+  NyquistCount count;
+};
+/// With a closed loop the JSON gains "reflex_loop" (spindle_scale, tendon_organ_scale, margin,
+/// margin_frequency_hz, unstable_poles) and the text a paragraph.
+std::string modes_json(const LimbModel& model, const ImpedanceModes& modes, const Eigen::MatrixXd& resonance_hz,
+                       const std::optional<ClosedLoopModes>& closed = std::nullopt);
+std::string modes_text(const LimbModel& model, const ImpedanceModes& modes, const Eigen::MatrixXd& resonance_hz,
+                       const std::optional<ClosedLoopModes>& closed = std::nullopt);
 
-/// Keys: model, dofs, muscles, dt_s, settling_time_s [dof][muscle].
+/// Keys: model, dofs, muscles, dt_s, settling_time_s [dof][muscle]; for a closed loop also
+/// "delays": "rounded to the time step" with max_delay_rounding_s.
 std::string impulse_json(const LimbModel& model, const ImpulseResponses& impulse);
 /// Wide format: time_s, then one column "<muscle>-><dof>" per pair (rad per a.u. s).
 std::string impulse_csv(const LimbModel& model, const ImpulseResponses& impulse);

@@ -60,7 +60,8 @@ struct SpindleMargin {
   bool confirmed() const { return below.stable() && !above.stable(); }
 };
 /// Needs feedback; the model's own kP is ignored (its tendon-organ scale is used). The loci are
-/// followed on frequencies 0.005 Hz apart up to where the bound on |L1|_2 falls below the largest
+/// followed with an adaptive step (from 1e-4 to 0.25 Hz, each eigenvalue moving by less than 5%
+/// of its size and less than a third of its distance to the others between samples) up to where the bound on |L1|_2 falls below the largest
 /// crossing found (no later crossing can be first), each crossing refined by bisection to 1e-10 Hz.
 SpindleMargin spindle_margin(const LimbModel& model);
 
