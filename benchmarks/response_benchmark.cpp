@@ -7,8 +7,11 @@
 //   --frequencies=N      points of the grid (default 1000)
 //   --band=LO:HI         grid end points in Hz, both included (default 4:12)
 //   --export=DIR         write DIR/frequencies_hz.f64 and DIR/response_full.f64 for the peers
+// The closed reflex loop (response/full_closed_loop) runs on the model with its own feedback block,
+// or with lab posture 1's when it has none, at kP = 0.28 (half the margin) with tendon organs on.
 #include "tremor/io/model_io.hpp"
 #include "tremor/response/frequency_response.hpp"
+#include "tremor/response/reflex_loop.hpp"
 #include "tremor/response/response_batch.hpp"
 
 #include <benchmark/benchmark.h>
@@ -292,7 +295,24 @@ int main(int argc, char** argv) {
   context("model_exactly_symmetric", tremor::ResponseBatch(model).uses_symmetric_sweep());
   context("batch_lanes", tremor::ResponseBatch::lanes());
 
+  // The closed loop: the reflexes' Zr(jw) added to Z, one frequency at a time, checked against the
+  // muscle-space loop first.
+  LimbModel closed = model;
+  if (!closed.feedback) {
+    const std::string lab = options.model_path.substr(0, options.model_path.find_last_of('/') + 1) + "lab_posture_1.json";
+    closed.feedback = tremor::load_model(lab).feedback;
+  }
+  closed = tremor::with_loop(closed, true, 0.28, 1.0);
+  const std::vector<Eigen::MatrixXcd> closed_kernel = evaluate_grid<ResponseWorkspace>(closed, omegas);
+  double closed_difference = 0;
+  for (std::size_t f = 0; f < omegas.size(); ++f) {
+    const Eigen::MatrixXcd reference = tremor::closed_loop_by_muscles(closed, omegas[f]);
+    closed_difference = std::max(closed_difference, (closed_kernel[f] - reference).norm() / reference.norm());
+  }
+  context("max_relative_difference_closed_loop_vs_muscle_loop", closed_difference);
+
   benchmark::RegisterBenchmark("response/full_batched", run_batched_sweep, model, omegas, batched_flops.total());
+  benchmark::RegisterBenchmark("response/full_closed_loop", run_sweep<ResponseWorkspace>, closed, omegas, flops.total());
   benchmark::RegisterBenchmark("response/full", run_sweep<ResponseWorkspace>, model, omegas, flops.total());
   benchmark::RegisterBenchmark("response/full_eigen_partial_piv_lu", run_sweep<EigenLuResponse>, model, omegas,
                                flops.total());
@@ -301,6 +321,10 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  if (closed_difference > 1e-10) {
+    std::cerr << "tremor_benchmarks: the closed loop and the muscle-space loop differ by " << closed_difference << ", relative\n";
+    return 1;
+  }
   if (difference > 1e-10 || batched_difference > 1e-10) {
     std::cerr << "tremor_benchmarks: the kernels and Eigen LU differ by " << difference << " (one frequency) and "
               << batched_difference << " (batched), relative\n";

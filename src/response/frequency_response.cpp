@@ -110,21 +110,24 @@ using namespace response_kernel;
 
 struct KernelSet {
   Outcome (*evaluate)(const KernelArguments&, bool try_previous_order);
+  void (*reflex)(const ReflexArguments&);
 };
 
 #if defined(__GNUC__) && defined(__x86_64__)
 Outcome evaluate_sse2(const KernelArguments& a, bool t) { return evaluate_response_with<Vector2>(a, t); }
+void reflex_sse2(const ReflexArguments& a) { accumulate_reflex_with<Vector2>(a); }
 
 KernelSet pick_kernels() {
   switch (widest_instruction_set()) {
-    case InstructionSet::avx512: return {evaluate_avx512};
-    case InstructionSet::avx2: return {evaluate_avx2};
-    default: return {evaluate_sse2};
+    case InstructionSet::avx512: return {evaluate_avx512, accumulate_reflex_avx512};
+    case InstructionSet::avx2: return {evaluate_avx2, accumulate_reflex_avx2};
+    default: return {evaluate_sse2, reflex_sse2};
   }
 }
 #else
 Outcome evaluate_portable(const KernelArguments& a, bool t) { return evaluate_response_with<double>(a, t); }
-KernelSet pick_kernels() { return {evaluate_portable}; }
+void reflex_portable(const ReflexArguments& a) { accumulate_reflex_with<double>(a); }
+KernelSet pick_kernels() { return {evaluate_portable, reflex_portable}; }
 #endif
 
 // The CPU's kernels, chosen once per process (thread-safe static initialisation).
@@ -197,12 +200,16 @@ struct ResponseWorkspace::Impl {
   /// part added to K, its imaginary part over w to D) before each evaluation, and G1's columns
   /// take the command factor c_k (reflex_loop.hpp).
   struct Reflex {
-    ReflexFeedback feedback;
-    std::vector<Muscle> muscles;
-    Eigen::MatrixXd stiffness, damping;  ///< the limb's own K and D
-    Eigen::MatrixXd moment_arm;          ///< M, n x m
-    Eigen::MatrixXd stretch_map;         ///< S M^T, m x n
-    Eigen::VectorXd peak_force;
+    // Row-major: the limb's own K and D (n x n) and S M^T (m x n), their rows padded to blocks of
+    // 8 columns, and M (n x m).
+    std::vector<double> stiffness_rows, damping_rows, moment_arm_rows, stretch_rows;
+    // Per muscle: t1, t2, C, te + ta, te (for a command at the spinal cord); and the loop's scalars.
+    std::vector<double> t1, t2, peak_force, round_trip, efferent;
+    double gto = 0, tendon_extra = 0, kp = 0, kd = 0;
+    bool spinal = false;
+    std::vector<std::size_t> active;  ///< muscles with a force and a spindle row: the others add nothing to Zr
+    // Scratch of one evaluation: C_k gamma_k as real and imaginary parts (m).
+    std::vector<double> weighted_re, weighted_im;
   };
   std::optional<Reflex> reflex;
   void close_loop(double omega);
@@ -259,37 +266,110 @@ void ResponseWorkspace::Impl::lay_out(const LimbModel& model) {
   gains.setZero(m);
   reflex.reset();
   if (model.closed_loop()) {
+    const ReflexFeedback& f = *model.feedback;
     Reflex r;
-    r.feedback = *model.feedback;
-    r.muscles = model.muscles;
-    r.stiffness = model.stiffness;
-    r.damping = model.damping;
-    r.moment_arm = model.moment_arm_m;
-    r.stretch_map = spindle_stretch_map(model);
-    r.peak_force = model.peak_forces_n();
+    // Rows padded with zeros to whole blocks of 8 columns (`padded`; M unpadded).
+    const auto rows_of = [](const Eigen::MatrixXd& a, std::size_t padded) {
+      std::vector<double> out(static_cast<std::size_t>(a.rows()) * padded, 0.0);
+      for (Eigen::Index i = 0; i < a.rows(); ++i)
+        for (Eigen::Index j = 0; j < a.cols(); ++j) out[static_cast<std::size_t>(i) * padded + static_cast<std::size_t>(j)] = a(i, j);
+      return out;
+    };
+    r.stiffness_rows = rows_of(model.stiffness, 8 * zb);
+    r.damping_rows = rows_of(model.damping, 8 * zb);
+    r.moment_arm_rows = rows_of(model.moment_arm_m, static_cast<std::size_t>(m));
+    r.stretch_rows = rows_of(spindle_stretch_map(model), 8 * zb);
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const Muscle& mu = model.muscles[static_cast<std::size_t>(k)];
+      r.t1.push_back(mu.t1_s);
+      r.t2.push_back(mu.t2_s);
+      r.peak_force.push_back(mu.peak_force_n);
+      r.round_trip.push_back(f.efferent_delay_s(k) + f.afferent_delay_s(k));
+      r.efferent.push_back(f.efferent_delay_s(k));
+    }
+    r.gto = f.gto_scale * f.gto_gain_numerator;
+    r.tendon_extra = f.gto_extra_delay_s;
+    r.kp = f.spindle_scale;
+    r.kd = f.spindle_scale * f.derivative_to_proportional;
+    r.spinal = f.command == CommandEntry::spinal_cord;
+    for (Eigen::Index k = 0; k < m; ++k)
+      if (model.muscles[static_cast<std::size_t>(k)].peak_force_n != 0.0 && f.spindle_gains.row(k).cwiseAbs().maxCoeff() > 0.0)
+        r.active.push_back(static_cast<std::size_t>(k));
+    r.weighted_re.assign(static_cast<std::size_t>(m), 0.0);
+    r.weighted_im.assign(static_cast<std::size_t>(m), 0.0);
     reflex = std::move(r);
+    command_factor.resize(m);
   }
   pivot_order_known = false;
   factorised = false;
   lu_current = false;
 }
 
+// The terms of reflex_terms() (reflex_loop.hpp), formed here without temporaries: this runs
+// before every closed-loop evaluation. The tendon organs' delay exp(-j w (te + ta + t_gto)) is the
+// round trip's times the one shared exp(-j w t_gto).
 void ResponseWorkspace::Impl::close_loop(double omega) {
-  const Reflex& r = *reflex;
-  const ReflexTerms t = reflex_terms(r.feedback, r.muscles, omega, r.feedback.spindle_scale);
-  command_factor = t.command_factor;
-  const Eigen::VectorXcd scale = r.peak_force.cast<Complex>().cwiseProduct(t.spindle_per_force);
-  const Eigen::MatrixXcd zr = r.moment_arm.cast<Complex>() * scale.asDiagonal() * r.stretch_map.cast<Complex>();
-  const std::size_t zb = blocks_for(n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const std::size_t row = 3 * static_cast<std::size_t>(i) * zb;
-      z_source_rows[8 * row + static_cast<std::size_t>(j)] = r.stiffness(i, j) + zr(i, j).real();
-      // At w = 0 every factor of Zr is real (no phase), and D keeps its own value.
-      z_source_rows[8 * (row + 2 * zb) + static_cast<std::size_t>(j)] =
-          r.damping(i, j) + (omega != 0.0 ? zr(i, j).imag() / omega : 0.0);
-    }
-  z_columns_order.clear();  // the column layout is rebuilt from the rows below
+  Reflex& r = *reflex;
+  const auto mm = static_cast<std::size_t>(m);
+  // exp(-j x) from one sincos where the C library has it (glibc), not std::polar's two calls.
+  const auto delay = [](double x) {
+#if defined(__GLIBC__)
+    double sine, cosine;
+    ::sincos(x, &sine, &cosine);
+    return Complex(cosine, -sine);
+#else
+    return std::polar(1.0, -x);
+#endif
+  };
+  // In real arithmetic (std::complex's products check for NaN and infinity on every call; these
+  // operands are finite): h = 1 / ((1 + j w t1)(1 + j w t2)), trip = exp(-j w (te + ta)),
+  // 1 / w_k = 1 / (1 + g gamma h trip exp(-j w t_gto)), gamma_k C_k = C_k h trip (kP + j w kD) / w_k.
+  const Complex extra = delay(omega * r.tendon_extra);
+  const double pd_re = r.kp, pd_im = omega * r.kd, w2 = omega * omega;
+  for (std::size_t k = 0; k < mm; ++k) {
+    const double den_re = 1.0 - w2 * r.t1[k] * r.t2[k], den_im = omega * (r.t1[k] + r.t2[k]);
+    const double den = den_re * den_re + den_im * den_im;
+    const double h_re = den_re / den, h_im = -den_im / den;
+    const Complex trip = delay(omega * r.round_trip[k]);
+    const double ht_re = h_re * trip.real() - h_im * trip.imag(), ht_im = h_re * trip.imag() + h_im * trip.real();
+    const double loop_re = 1.0 + r.gto * (ht_re * extra.real() - ht_im * extra.imag());
+    const double loop_im = r.gto * (ht_re * extra.imag() + ht_im * extra.real());
+    const double loop_norm = loop_re * loop_re + loop_im * loop_im;
+    const double inv_re = loop_re / loop_norm, inv_im = -loop_im / loop_norm;
+    const double a_re = ht_re * pd_re - ht_im * pd_im, a_im = ht_re * pd_im + ht_im * pd_re;
+    r.weighted_re[k] = r.peak_force[k] * (a_re * inv_re - a_im * inv_im);
+    r.weighted_im[k] = r.peak_force[k] * (a_re * inv_im + a_im * inv_re);
+    const Complex inverse_return(inv_re, inv_im);
+    command_factor(static_cast<Eigen::Index>(k)) = r.spinal ? inverse_return * delay(omega * r.efferent[k]) : inverse_return;
+  }
+  // Zr = M diag(C gamma) (S M^T) into the layout's K and D rows (its real part added to K, its
+  // imaginary part over w to D; at w = 0 every factor is real and D keeps its own value), by the
+  // CPU's widest kernel.
+  ReflexArguments a;
+  a.n = static_cast<int>(n);
+  a.m = static_cast<int>(m);
+  a.blocks = static_cast<int>(blocks_for(n));
+  a.moment_arm = r.moment_arm_rows.data();
+  a.weight_re = r.weighted_re.data();
+  a.weight_im = r.weighted_im.data();
+  a.active = r.active.data();
+  a.active_count = static_cast<int>(r.active.size());
+  a.stretch = r.stretch_rows.data();
+  a.stiffness = r.stiffness_rows.data();
+  a.damping = r.damping_rows.data();
+  a.inverse_omega = omega != 0.0 ? 1.0 / omega : 0.0;
+  a.z_source = z_source_rows.data();
+  kernels().reflex(a);
+  // The column layout (up to 8 DOFs) takes the same entries in its row order, when it has one.
+  if (!z_columns_order.empty()) {
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (Eigen::Index s = 0; s < n; ++s) {
+        const Eigen::Index i = z_columns_order[static_cast<std::size_t>(s)];
+        const std::size_t at = 8 * 3 * static_cast<std::size_t>(j) + static_cast<std::size_t>(s);
+        z_source_columns[at] = source(0, i, j);
+        z_source_columns[at + 16] = source(2, i, j);
+      }
+  }
 }
 
 void ResponseWorkspace::Impl::evaluate(double omega, RightHandSide rhs, Eigen::MatrixXcd& out) {

@@ -456,9 +456,60 @@ TREMOR_ALWAYS_INLINE Outcome evaluate_response_with(const KernelArguments& a, bo
   return Outcome::done;
 }
 
+/// A closed loop's reflex stiffness Zr = M diag(C gamma) (S M^T) added to the layout's K rows
+/// (real part) and D rows (imaginary part times 1/w), in blocks of 8 columns: plain loops of a
+/// fixed length, vectorised by the compiler for each instruction set (frequency_response.cpp).
+struct ReflexArguments {
+  int n = 0, m = 0, blocks = 0;      // DOFs, muscles, blocks of 8 columns per row
+  const double* moment_arm = nullptr;  // M, n x m, row-major
+  const double* weight_re = nullptr;   // C_k gamma_k, m
+  const double* weight_im = nullptr;
+  const std::size_t* active = nullptr;  // the muscles that add to Zr
+  int active_count = 0;
+  const double* stretch = nullptr;     // S M^T, m rows of 8 blocks
+  const double* stiffness = nullptr;   // K, n rows of 8 blocks
+  const double* damping = nullptr;     // D, n rows of 8 blocks
+  double inverse_omega = 0;            // 1/w (0 at w = 0, where Zr is real)
+  double* z_source = nullptr;          // the layout's rows: K, I, D blocks per row
+};
+
+template <class V>
+TREMOR_ALWAYS_INLINE void accumulate_reflex_with(const ReflexArguments& a) {
+  constexpr int W = VectorWidth<V>::value, PV = 8 / W;  // vectors per block of 8 columns
+  const std::size_t zb = static_cast<std::size_t>(a.blocks), padded = 8 * zb, mm = static_cast<std::size_t>(a.m);
+  const V inverse_omega = splat<V>(a.inverse_omega);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(a.n); ++i) {
+    double* k_row = a.z_source + 8 * 3 * i * zb;
+    double* d_row = a.z_source + 8 * (3 * i + 2) * zb;
+    for (std::size_t b = 0; b < zb; ++b) {
+      V re[PV], im[PV];
+      TREMOR_UNROLL for (int v = 0; v < PV; ++v) re[v] = im[v] = splat<V>(0.0);
+      for (int e = 0; e < a.active_count; ++e) {
+        const std::size_t k = a.active[e];
+        const double arm = a.moment_arm[i * mm + k];
+        const V wr = splat<V>(arm * a.weight_re[k]), wi = splat<V>(arm * a.weight_im[k]);
+        const double* q = a.stretch + k * padded + 8 * b;
+        TREMOR_UNROLL for (int v = 0; v < PV; ++v) {
+          const V qv = load<V>(q + W * v);
+          re[v] += wr * qv;
+          im[v] += wi * qv;
+        }
+      }
+      const double* k0 = a.stiffness + i * padded + 8 * b;
+      const double* d0 = a.damping + i * padded + 8 * b;
+      TREMOR_UNROLL for (int v = 0; v < PV; ++v) {
+        store<V>(k_row + 8 * b + W * v, load<V>(k0 + W * v) + re[v]);
+        store<V>(d_row + 8 * b + W * v, load<V>(d0 + W * v) + im[v] * inverse_omega);
+      }
+    }
+  }
+}
+
 #if defined(__GNUC__) && defined(__x86_64__)
 [[TREMOR_AVX512]] Outcome evaluate_avx512(const KernelArguments& a, bool try_previous_order);
 [[TREMOR_AVX2]] Outcome evaluate_avx2(const KernelArguments& a, bool try_previous_order);
+[[TREMOR_AVX512]] void accumulate_reflex_avx512(const ReflexArguments& a);
+[[TREMOR_AVX2]] void accumulate_reflex_avx2(const ReflexArguments& a);
 #endif
 
 }  // namespace tremor::response_kernel
