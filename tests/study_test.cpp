@@ -176,11 +176,15 @@ TEST_CASE("analysis.json of the shipped study validates against its schema and m
   const nlohmann::json fresh = nlohmann::json::parse(analysis_json(r));
   const nlohmann::json schema = nlohmann::json::parse(test::read_text(test::source_path("problems/schema/analysis-result.schema.json")));
   CHECK(test::schema_violation(schema, fresh) == "");
-  // With every analysis run, every documented key is there.
+  // With every analysis run, every documented key is there, but those of a model with a feedback
+  // block ("reflex") or a closed loop ("loop"): the reflex study's committed file has the former.
   for (auto it = schema["properties"].begin(); it != schema["properties"].end(); ++it) {
     INFO(it.key());
+    if (it.key() == "reflex" || it.key() == "loop") continue;
     CHECK(fresh.contains(it.key()));
   }
+  CHECK_FALSE(fresh.contains("reflex"));
+  CHECK(nlohmann::json::parse(test::read_text(test::source_path("results/reflex/analysis.json"))).contains("reflex"));
   CHECK(fresh["principles"].size() == 4);
   // The schema is not vacuous: a document missing a required key, or with a wrong type, fails.
   nlohmann::json broken = fresh;
