@@ -21,21 +21,6 @@ namespace closed_loop_time_test {
 
 LimbModel lab_posture_1() { return load_model(test::source_path("problems/models/lab_posture_1.json")); }
 
-// One DOF and one muscle with a spindle gain s and the delays given (s), as in reflex_loop_test.
-LimbModel one_dof_reflex(double s, double efferent, double afferent, double central, double gto_extra) {
-  LimbModel m = test::one_dof_model();
-  ReflexFeedback f;
-  f.spindle_gains = Eigen::MatrixXd::Constant(1, 1, s);
-  f.derivative_to_proportional = 0.1;
-  f.efferent_s = Eigen::VectorXd::Constant(1, efferent);
-  f.afferent_s = Eigen::VectorXd::Constant(1, afferent);
-  f.central_delay_s = central;
-  f.gto_gain_numerator = 1.27;
-  f.gto_extra_delay_s = gto_extra;
-  m.feedback = f;
-  return m;
-}
-
 // printf into a string, for INFO (printed when a check fails).
 template <class... Args>
 std::string format(const char* pattern, Args... args) {
@@ -168,7 +153,7 @@ TEST_CASE("closed loop, one DOF with delays on the grid: no rounding, and second
           "[reflex][response]") {
   // te = 8 + 1 ms, ta = 12 + 1 ms, t_gto = 2.5 ms: 22 ms and 24.5 ms, multiples of 0.5 and 0.25 ms.
   for (CommandEntry entry : {CommandEntry::muscle, CommandEntry::spinal_cord}) {
-    LimbModel model = with_loop(one_dof_reflex(0.7, 0.008, 0.012, 0.002, 0.0025), true, 40.0, 1.0);
+    LimbModel model = with_loop(test::one_dof_reflex_model(0.7, 0.008, 0.012, 0.002, 0.0025), true, 40.0, 1.0);
     model.feedback->command = entry;
     PulseTrain train;
     train.width_s = 0.1;

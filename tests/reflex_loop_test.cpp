@@ -20,21 +20,6 @@ namespace {
 
 LimbModel lab_posture(int i) { return load_model(test::source_path("problems/models/lab_posture_" + std::to_string(i) + ".json")); }
 
-// One DOF and one muscle with a spindle gain s and the delays given (s).
-LimbModel one_dof_reflex(double s, double efferent, double afferent, double central, double gto_extra) {
-  LimbModel m = test::one_dof_model();
-  ReflexFeedback f;
-  f.spindle_gains = Eigen::MatrixXd::Constant(1, 1, s);
-  f.derivative_to_proportional = 0.1;
-  f.efferent_s = Eigen::VectorXd::Constant(1, efferent);
-  f.afferent_s = Eigen::VectorXd::Constant(1, afferent);
-  f.central_delay_s = central;
-  f.gto_gain_numerator = 1.27;
-  f.gto_extra_delay_s = gto_extra;
-  m.feedback = f;
-  return m;
-}
-
 }  // namespace
 
 TEST_CASE("the lab postures carry the source's feedback parameters, in milliseconds and the models' muscle order", "[reflex]") {
@@ -114,7 +99,7 @@ TEST_CASE("the push-through closed loop (7 x 7) equals the muscle-space loop (15
 
 TEST_CASE("one DOF, one muscle: the closed-loop G has its closed form", "[reflex][response]") {
   const double te = 0.008, ta = 0.012, tc = 0.002, tg = 0.0025, kp = 40.0, s = 0.7;
-  LimbModel m = with_loop(one_dof_reflex(s, te, ta, tc, tg), true, kp, 1.0);
+  LimbModel m = with_loop(test::one_dof_reflex_model(s, te, ta, tc, tg), true, kp, 1.0);
   REQUIRE_NOTHROW(validate(m));
   const double i = m.inertia(0, 0), d = m.damping(0, 0), k = m.stiffness(0, 0), r = m.moment_arm_m(0, 0);
   const double c = m.muscles[0].peak_force_n;

@@ -22,17 +22,7 @@ constexpr double half_turn = 3.14159265358979323846;  // pi
 LimbModel lab_posture_model(int i) { return load_model(test::source_path("problems/models/lab_posture_" + std::to_string(i) + ".json")); }
 
 // One DOF, one muscle, the spindle loop with a single (afferent) delay tau.
-LimbModel scalar_loop(double tau, double spindle) {
-  LimbModel m = test::one_dof_model();
-  ReflexFeedback f;
-  f.spindle_gains = Eigen::MatrixXd::Constant(1, 1, spindle);
-  f.derivative_to_proportional = 0.1;
-  f.efferent_s = Eigen::VectorXd::Zero(1);
-  f.afferent_s = Eigen::VectorXd::Constant(1, tau);
-  f.gto_gain_numerator = 1.27;
-  m.feedback = f;
-  return m;
-}
+LimbModel scalar_loop(double tau, double spindle) { return test::one_dof_reflex_model(spindle, 0.0, tau); }
 
 }  // namespace
 
@@ -106,7 +96,7 @@ TEST_CASE("the exact-delay margin of lab posture 1, and its Pade approximations 
     const SpindleMargin s = spindle_margin(m);
     CHECK(s.confirmed());
     CHECK(s.tendon_loop_stable);
-    const double first = pade_margin(m, 1), second = pade_margin(m, 2);
+    const double first = pade_margin(m, 1, 1e3, s.margin), second = pade_margin(m, 2, 1e3, s.margin);
     CHECK(std::abs(second - s.margin) < std::abs(first - s.margin));
     CHECK(std::abs(second / s.margin - 1) < 1e-3);
     CHECK(std::abs(first / s.margin - 1) < 0.05);

@@ -34,6 +34,20 @@ LimbModel one_dof_model(double inertia, double damping, double stiffness, double
   return m;
 }
 
+LimbModel one_dof_reflex_model(double spindle, double efferent, double afferent, double central, double gto_extra) {
+  LimbModel m = one_dof_model();
+  ReflexFeedback f;
+  f.spindle_gains = Eigen::MatrixXd::Constant(1, 1, spindle);
+  f.derivative_to_proportional = 0.1;
+  f.efferent_s = Eigen::VectorXd::Constant(1, efferent);
+  f.afferent_s = Eigen::VectorXd::Constant(1, afferent);
+  f.central_delay_s = central;
+  f.gto_gain_numerator = 1.27;
+  f.gto_extra_delay_s = gto_extra;
+  m.feedback = f;
+  return m;
+}
+
 LimbModel two_dof_model(double inertia_coupling, double shared_moment_arm) {
   LimbModel m;
   m.name = "two_dof";

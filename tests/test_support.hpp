@@ -20,6 +20,10 @@ std::vector<std::string> shipped_model_files();
 LimbModel one_dof_model(double inertia = 0.01, double damping = 0.05, double stiffness = 2.0, double moment_arm = 0.02,
                         double peak_force = 100.0, double t1 = 0.03, double t2 = 0.04);
 
+/// one_dof_model() with a reflex loop (open): spindle gain `spindle` (kD = 0.1 s kP), tendon-organ
+/// numerator 1.27, and the delays given (s).
+LimbModel one_dof_reflex_model(double spindle, double efferent_s, double afferent_s, double central_s = 0.0, double gto_extra_s = 0.0);
+
 /// 2 DOF, 3 muscles with chosen inertial coupling (I01) and geometric coupling (muscle 2 acts on
 /// both DOF); muscle 0 acts on DOF 0 only, muscle 1 on DOF 1 only.
 LimbModel two_dof_model(double inertia_coupling = 0.004, double shared_moment_arm = 0.01);

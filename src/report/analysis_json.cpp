@@ -137,7 +137,8 @@ std::string analysis_json(const StudyResult& r) {
                           {"spindle_scale", sc.spindle_scale},
                           {"tendon_organs", sc.tendon_organs},
                           {"summed_magnitude_at_reference", to_json(sc.summed_at_reference)},
-                          {"principles", principles}});
+                          {"principles", principles},
+                          {"principles_not_checked", sc.principles_not_checked.empty() ? ojson(nullptr) : ojson(sc.principles_not_checked)}});
     }
     j["reflex"] = {{"published_c_max", x.published_c_max}, {"margins", margins}, {"scalings", scalings}};
   }

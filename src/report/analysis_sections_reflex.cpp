@@ -175,7 +175,9 @@ std::optional<Section> reflex_section(const Context& c) {
     for (Eigen::Index i = 0; i < sc.summed_at_reference.size(); ++i) row.push_back(fixed(1000 * sc.summed_at_reference(i), 2));
     std::vector<std::string> verdicts;
     for (const PrincipleCheck& p : sc.principles) verdicts.push_back(std::to_string(p.id) + (p.holds ? " holds" : " does not hold"));
-    row.push_back(open ? "(the open loop: see the principles section)" : verdicts.empty() ? "not checked" : join(verdicts));
+    if (open) row.push_back("(the open loop: see the principles section)");
+    else if (!sc.principles_not_checked.empty()) row.push_back("not checked: " + sc.principles_not_checked);
+    else row.push_back(verdicts.empty() ? "not checked" : join(verdicts));
     srows.push_back(row);
   }
   s.text("Summed |G| per DOF at the reference frequency (mrad/a.u., uniform in-phase input), and principles 1-4 checked on the closed "

@@ -165,12 +165,36 @@ Complex nearest(const Eigen::VectorXcd& set, Complex target) {
   return set(best);
 }
 
+// A locus' sign change of Im between two frequencies (rad/s) and its eigenvalues there.
+struct Bracket {
+  double lo, hi;
+  Complex at_lo, at_hi;
+  double middle_hz() const { return 0.5 * (lo + hi) / two_pi; }
+};
+
+// Bisection to 1e-10 Hz, following the eigenvalue nearest to the last one seen on each side;
+// returns the one of the two ends nearer the real axis.
+Complex bisect_crossing(const LimbModel& model, Bracket& b) {
+  for (int it = 0; it < 80 && b.hi - b.lo > angular_frequency(1e-10); ++it) {
+    const double mid = 0.5 * (b.lo + b.hi);
+    const Complex c = nearest(unit_loop_eigenvalues(model, mid), 0.5 * (b.at_lo + b.at_hi));
+    if ((c.imag() > 0) == (b.at_lo.imag() > 0)) {
+      b.lo = mid;
+      b.at_lo = c;
+    } else {
+      b.hi = mid;
+      b.at_hi = c;
+    }
+  }
+  return std::abs(b.at_lo.imag()) < std::abs(b.at_hi.imag()) ? b.at_lo : b.at_hi;
+}
+
 }  // namespace
 
-SpindleMargin spindle_margin(const LimbModel& model) {
+SpindleMargin spindle_margin(const LimbModel& model, bool confirm) {
   const ReflexFeedback& f = feedback_of(model, "spindle_margin");
   SpindleMargin out;
-  out.tendon_loop_stable = nyquist_count(with_loop(model, true, 0.0, f.gto_scale)).stable();
+  out.tendon_loop_stable = !confirm || nyquist_count(with_loop(model, true, 0.0, f.gto_scale)).stable();
   const double inf = std::numeric_limits<double>::infinity();
   if (!out.tendon_loop_stable) {
     out.margin = 0.0;
@@ -224,22 +248,9 @@ SpindleMargin spindle_margin(const LimbModel& model) {
       const Complex a = previous(e), b = nearest(now, a);
       if (!((a.imag() > 0) != (b.imag() > 0))) continue;
       if (a.real() >= 0 && b.real() >= 0) continue;
-      // Bisection on w, following the eigenvalue nearest to the last one seen.
-      double lo = w_prev, hi = w;
-      Complex at_lo = a, at_hi = b;
-      for (int it = 0; it < 60 && hi - lo > angular_frequency(1e-10); ++it) {
-        const double mid = 0.5 * (lo + hi);
-        const Complex c = nearest(unit_loop_eigenvalues(model, mid), 0.5 * (at_lo + at_hi));
-        if ((c.imag() > 0) == (at_lo.imag() > 0)) {
-          lo = mid;
-          at_lo = c;
-        } else {
-          hi = mid;
-          at_hi = c;
-        }
-      }
-      const Complex c = std::abs(at_lo.imag()) < std::abs(at_hi.imag()) ? at_lo : at_hi;
-      if (c.real() < 0) out.crossings.push_back({0.5 * (lo + hi) / two_pi, -1.0 / c.real()});
+      Bracket bracket{w_prev, w, a, b};
+      const Complex c = bisect_crossing(model, bracket);
+      if (c.real() < 0) out.crossings.push_back({bracket.middle_hz(), -1.0 / c.real()});
     }
     previous = now;
     w_prev = w;
@@ -257,6 +268,7 @@ SpindleMargin spindle_margin(const LimbModel& model) {
   }
   out.margin = out.crossings.front().gain;
   out.frequency_hz = out.crossings.front().frequency_hz;
+  if (!confirm) return out;
   out.below = nyquist_count(with_loop(model, true, 0.98 * out.margin, f.gto_scale));
   out.above = nyquist_count(with_loop(model, true, 1.02 * out.margin, f.gto_scale));
   return out;
@@ -282,20 +294,10 @@ LocusCrossing follow_crossing(const LimbModel& model, const LocusCrossing& near)
   }
   if ((at_lo.imag() > 0) == (at_hi.imag() > 0))
     throw std::runtime_error("follow_crossing: the locus no longer crosses the real axis within 2 Hz of " + std::to_string(near.frequency_hz) + " Hz");
-  while (hi - lo > 1e-10) {
-    const double mid = 0.5 * (lo + hi);
-    const Complex c = at(mid, 0.5 * (at_lo + at_hi));
-    if ((c.imag() > 0) == (at_lo.imag() > 0)) {
-      lo = mid;
-      at_lo = c;
-    } else {
-      hi = mid;
-      at_hi = c;
-    }
-  }
-  const Complex c = std::abs(at_lo.imag()) < std::abs(at_hi.imag()) ? at_lo : at_hi;
+  Bracket bracket{angular_frequency(lo), angular_frequency(hi), at_lo, at_hi};
+  const Complex c = bisect_crossing(model, bracket);
   if (!(c.real() < 0)) throw std::runtime_error("follow_crossing: the locus now crosses the positive real axis");
-  return {0.5 * (lo + hi), -1.0 / c.real()};
+  return {bracket.middle_hz(), -1.0 / c.real()};
 }
 
 namespace {
@@ -399,21 +401,26 @@ Eigen::VectorXcd pade_poles(const LimbModel& model, int order) {
   return Eigen::EigenSolver<Eigen::MatrixXd>(pade_state_matrix(model, order), false).eigenvalues();
 }
 
-double pade_margin(const LimbModel& model, int order, double highest) {
+double pade_margin(const LimbModel& model, int order, double highest, double near) {
   const ReflexFeedback& f = feedback_of(model, "pade_margin");
   auto stable = [&](double kp) { return pade_poles(with_loop(model, true, kp, f.gto_scale), order).real().maxCoeff() < 0; };
   if (!stable(0.0)) return 0.0;
   if (stable(highest)) return std::numeric_limits<double>::infinity();
   double lo = 0.0, hi = highest;
-  // Find a bracket quickly from below, then bisect.
-  for (double k = 1e-3; k < highest; k *= 2.0) {
-    if (!stable(k)) {
-      hi = k;
-      break;
+  // A bracket: around `near` when it holds one, else found from below by doubling; then bisection.
+  if (near > 0 && near < highest && stable(0.5 * near) && !stable(std::min(2.0 * near, highest))) {
+    lo = 0.5 * near;
+    hi = std::min(2.0 * near, highest);
+  } else {
+    for (double k = 1e-3; k < highest; k *= 2.0) {
+      if (!stable(k)) {
+        hi = k;
+        break;
+      }
+      lo = k;
     }
-    lo = k;
   }
-  while (hi - lo > 1e-10 * hi) {
+  while (hi - lo > 1e-8 * hi) {
     const double mid = 0.5 * (lo + hi);
     (stable(mid) ? lo : hi) = mid;
   }

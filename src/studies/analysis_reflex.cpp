@@ -1,9 +1,11 @@
 // The reflex analysis of `tremor analyse`: margins and the open loop against the closed loop.
 #include "tremor/studies/analysis_study.hpp"
 
+#include "tremor/interventions/intervention.hpp"
 #include "tremor/response/reflex_loop.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tremor {
 
@@ -21,8 +23,9 @@ ReflexAnalysis reflex_analysis(const LimbModel& model, const StudyOptions& optio
       row.tendon_organs = organs;
       const LimbModel open = with_loop(nm.model, true, 0.0, organs ? 1.0 : 0.0);
       row.margin = spindle_margin(open);
-      row.pade_first = pade_margin(open, 1);
-      row.pade_second = pade_margin(open, 2);
+      const double near = std::isfinite(row.margin.margin) ? row.margin.margin : 0.0;
+      row.pade_first = pade_margin(open, 1, 1e3, near);
+      row.pade_second = pade_margin(open, 2, 1e3, near);
       if (&nm == &models.front()) (organs ? margin_on : margin_off) = row.margin.margin;
       r.margins.push_back(row);
     }
@@ -43,8 +46,16 @@ ReflexAnalysis reflex_analysis(const LimbModel& model, const StudyOptions& optio
       const LimbModel closed = with_loop(model, closes, s.spindle_scale, organs ? 1.0 : 0.0);
       s.magnitude = magnitude_phase(sweep(closed, r.frequencies_hz)).magnitude;
       s.summed_at_reference = transfer_matrix(closed, options.reference_frequency_hz).cwiseAbs().rowwise().sum();
-      if (closes && std::find(options.analyses.begin(), options.analyses.end(), Analysis::principles) != options.analyses.end())
-        s.principles = run_study(closed, principles).principles;
+      if (closes && std::find(options.analyses.begin(), options.analyses.end(), Analysis::principles) != options.analyses.end()) {
+        // The principles compare the model with variants of it (I diagonal, M quasi-diagonal, D
+        // and K diagonal); in closed loop a variant may destabilise the loop, and then they cannot
+        // be checked at this scaling: the reason is kept.
+        try {
+          s.principles = run_study(closed, principles).principles;
+        } catch (const DesignError& e) {
+          s.principles_not_checked = e.what();
+        }
+      }
       r.scalings.push_back(std::move(s));
     }
   return r;

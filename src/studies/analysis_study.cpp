@@ -317,7 +317,9 @@ void tally_pairs(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const std::
 
 /// Median over pairs of |G| with D and K diagonalised against the default |G|, relative change.
 double damping_stiffness_median_change(const StudyContext& c, const Eigen::MatrixXd& default_magnitude) {
-  const Eigen::MatrixXd dk = magnitude_at(with_diagonal_damping_stiffness(c.model), c.input, c.fref);
+  const LimbModel diagonal = with_diagonal_damping_stiffness(c.model);
+  refuse_unstable_loop(diagonal, "coupling variant 'D and K diagonal'");
+  const Eigen::MatrixXd dk = magnitude_at(diagonal, c.input, c.fref);
   std::vector<double> change;
   for (Eigen::Index i = 0; i < c.n; ++i)
     for (Eigen::Index k = 0; k < c.p; ++k)
@@ -332,6 +334,9 @@ CouplingAnalysis coupling_analysis(const StudyContext& c) {
   const LimbModel inertia_only = c.torque ? with_diagonal_damping_stiffness(c.model) : with_quasi_diagonal_moment_arms(c.model);
   ca.geometry_only_label = c.torque ? "I diagonal (damping and stiffness coupling only)" : "I diagonal (coupling by geometry)";
   ca.inertia_only_label = c.torque ? "D and K diagonal (inertial coupling only)" : "M quasi-diagonal (coupling by inertia)";
+  // In closed loop a variant that destabilises the loop stops the study, with the reason.
+  refuse_unstable_loop(geometry_only, "coupling variant '" + ca.geometry_only_label + "'");
+  refuse_unstable_loop(inertia_only, "coupling variant '" + ca.inertia_only_label + "'");
   ca.default_magnitude = magnitude_at(c.model, c.input, c.fref);
   ca.geometry_only = magnitude_at(geometry_only, c.input, c.fref);
   ca.inertia_only = magnitude_at(inertia_only, c.input, c.fref);

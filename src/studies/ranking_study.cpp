@@ -105,7 +105,8 @@ std::vector<LoopComparison> compare_loops(const InterventionProblem& closed, con
     if (c.closed) {
       const PlacementResult& p = closed_search.placements[*c.closed];
       const DesignMap map(closed.model, p.design);
-      c.closed_design_margin = spindle_margin(design_loop_model(map, p.design.values())).margin;
+      // The loci's margin alone: this design's stability at kP was counted by unrank_unstable.
+      c.closed_design_margin = spindle_margin(design_loop_model(map, p.design.values()), false).margin;
       c.margin_ratio = c.closed_design_margin / loop.margin.margin;
       c.loses_margin = c.margin_ratio < 1.0;
     }

@@ -63,7 +63,10 @@ struct SpindleMargin {
 /// followed with an adaptive step (from 1e-4 to 0.25 Hz, each eigenvalue moving by less than 5%
 /// of its size and less than a third of its distance to the others between samples) up to where the bound on |L1|_2 falls below the largest
 /// crossing found (no later crossing can be first), each crossing refined by bisection to 1e-10 Hz.
-SpindleMargin spindle_margin(const LimbModel& model);
+/// With `confirm` false the Nyquist counts are skipped (below, above and the tendon-organ loops
+/// alone, which a design does not change): the loci's margin only, for many designs of one limb
+/// whose stability at their kP is checked on its own.
+SpindleMargin spindle_margin(const LimbModel& model, bool confirm = true);
 
 /// The crossing of a slightly changed loop (a design of the model `near` was found on) that
 /// continues `near`: the eigenvalue of L1 nearest to -1/near.gain is followed in frequency, from a
@@ -80,7 +83,8 @@ Eigen::MatrixXd pade_state_matrix(const LimbModel& model, int pade_order);
 /// The eigenvalues of pade_state_matrix() (1/s): the closed loop's poles under that approximation.
 Eigen::VectorXcd pade_poles(const LimbModel& model, int pade_order);
 /// The largest kP for which pade_state_matrix() has every eigenvalue in the open left half-plane,
-/// by bisection to a relative 1e-10 (kP up to `highest`; infinity if stable there).
-double pade_margin(const LimbModel& model, int pade_order, double highest = 1e3);
+/// by bisection to a relative 1e-8 (kP up to `highest`; infinity if stable there). `near`, when
+/// positive, is where to look first (the exact margin: the bracket starts at half and twice it).
+double pade_margin(const LimbModel& model, int pade_order, double highest = 1e3, double near = 0.0);
 
 }  // namespace tremor

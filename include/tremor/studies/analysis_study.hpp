@@ -154,6 +154,8 @@ struct ReflexScaling {
   std::vector<Eigen::MatrixXd> magnitude;  ///< [frequency] n x m, |G| over ReflexAnalysis::frequencies_hz
   Eigen::VectorXd summed_at_reference;     ///< per DOF: sum over muscles of |G| at the reference frequency (rad)
   std::vector<PrincipleCheck> principles;  ///< principles 1-4 on the closed loop (empty for the open loop)
+  /// Why they could not be checked: a variant the principles compare with destabilises the loop.
+  std::string principles_not_checked;
 };
 struct ReflexAnalysis {
   /// The largest stable scaling the source's scripts use (posture 1), c_max, beside ours.
