@@ -95,9 +95,9 @@ NyquistCount nyquist_count(const LimbModel& model) {
     ++out.samples;
     return return_difference(model, w, kp);
   };
-  // [0, tail] in 400 intervals to start with, each refined until its turn is small and its
+  // [0, tail] in 200 intervals to start with, each refined until its turn is small and its
   // midpoint agrees (stability.hpp).
-  const int intervals = 400;
+  const int intervals = 200;
   const double narrowest = 1e-9 * tail;
   double turn = 0;
   Complex previous = value(0.0);
@@ -172,18 +172,35 @@ struct Bracket {
   double middle_hz() const { return 0.5 * (lo + hi) / two_pi; }
 };
 
-// Bisection to 1e-10 Hz, following the eigenvalue nearest to the last one seen on each side;
-// returns the one of the two ends nearer the real axis.
+// The crossing by false position on Im(lambda) (the Illinois variant: an end kept twice has its
+// value halved, so that both ends close in), following the eigenvalue nearest to the last one seen
+// on each side, until Im is below 1e-13 of |lambda| or the bracket is 1e-10 Hz wide (a dozen solves
+// where bisection takes thirty); returns the end nearer the real axis.
 Complex bisect_crossing(const LimbModel& model, Bracket& b) {
+  double f_lo = b.at_lo.imag(), f_hi = b.at_hi.imag();
+  int kept = 0;  // +1: the low end was kept last time, -1: the high end
   for (int it = 0; it < 80 && b.hi - b.lo > angular_frequency(1e-10); ++it) {
-    const double mid = 0.5 * (b.lo + b.hi);
-    const Complex c = nearest(unit_loop_eigenvalues(model, mid), 0.5 * (b.at_lo + b.at_hi));
+    double w = b.lo - f_lo * (b.hi - b.lo) / (f_hi - f_lo);
+    if (!(w > b.lo && w < b.hi)) w = 0.5 * (b.lo + b.hi);
+    const double t = (w - b.lo) / (b.hi - b.lo);
+    const Complex c = nearest(unit_loop_eigenvalues(model, w), (1.0 - t) * b.at_lo + t * b.at_hi);
+    if (std::abs(c.imag()) <= 1e-13 * std::abs(c)) {
+      b.lo = b.hi = w;
+      b.at_lo = b.at_hi = c;
+      break;
+    }
     if ((c.imag() > 0) == (b.at_lo.imag() > 0)) {
-      b.lo = mid;
+      b.lo = w;
       b.at_lo = c;
+      f_lo = c.imag();
+      if (kept == -1) f_hi *= 0.5;
+      kept = -1;
     } else {
-      b.hi = mid;
+      b.hi = w;
       b.at_hi = c;
+      f_hi = c.imag();
+      if (kept == 1) f_lo *= 0.5;
+      kept = 1;
     }
   }
   return std::abs(b.at_lo.imag()) < std::abs(b.at_hi.imag()) ? b.at_lo : b.at_hi;
