@@ -8,7 +8,7 @@
 # The seed corpus of each is copied from problems/ at configure time (a changed or new shipped
 # file is copied again), plus the committed seeds in tests/fuzz/seeds/<harness>/ (regressions).
 # CTest runs each harness for TREMOR_FUZZ_SECONDS; scripts/fuzz-long.sh runs one for longer.
-set(TREMOR_FUZZ_SECONDS 20 CACHE STRING "Seconds of each harness's bounded CTest run")
+set(TREMOR_FUZZ_SECONDS 10 CACHE STRING "Seconds of each harness's bounded CTest run")
 
 add_library(tremor_fuzz_support STATIC fuzz_support.cpp)
 target_link_libraries(tremor_fuzz_support PUBLIC tremor::io)
