@@ -84,6 +84,10 @@ std::vector<LoopComparison> compare_loops(const InterventionProblem& closed, con
     return std::nullopt;
   };
   const SearchInputs inputs = search_inputs(closed);
+  // The open-loop optimum's objective in closed loop needs no constraints (the reflex-margin one
+  // would compute a margin per evaluator built).
+  ConstraintSpec none;
+  none.tolerance = inputs.constraints.tolerance;
   auto add = [&](const std::string& label) {
     LoopComparison c;
     c.label = label;
@@ -95,7 +99,7 @@ std::vector<LoopComparison> compare_loops(const InterventionProblem& closed, con
       const DesignMap map(closed.model, o.design);
       c.open_design_stable = nyquist_count(design_loop_model(map, x)).stable();
       if (c.open_design_stable) {
-        const PostureSetEvaluator ev(inputs.models, o.design, inputs.objective, inputs.constraints, inputs.worst_case);
+        const PostureSetEvaluator ev(inputs.models, o.design, inputs.objective, none, inputs.worst_case);
         c.open_design_closed_reduction_percent = 100.0 * (1.0 - ev.objective(x) / closed_search.baseline_objective);
         c.sign_changes = (o.reduction_percent > 0) != (c.open_design_closed_reduction_percent > 0);
       } else {
