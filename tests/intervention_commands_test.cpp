@@ -9,6 +9,7 @@
 #include "tremor/report/evaluation_report.hpp"
 #include "tremor/report/sweep_report.hpp"
 #include "tremor/studies/evaluation_study.hpp"
+#include "tremor/studies/patient_input.hpp"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -80,7 +81,11 @@ TEST_CASE("evaluate: evaluation.json has the documented keys and the library's n
   CHECK(j.at("format") == "tremor-evaluation-result/1");
   for (const char* key : {"problem", "objective", "constraints_spec", "dofs", "report_frequencies_hz", "baseline", "designs"})
     CHECK(j.contains(key));
-  const InterventionProblem p = load_intervention_problem(problem_path);
+  // The command scales the input to the problem's patient (objective/input/match), as here.
+  InterventionProblem p = load_intervention_problem(problem_path);
+  REQUIRE(p.patient_tremor);
+  scale_input_to_patient(p);
+  CHECK(j["input_scaling"]["scale"].get<double>() == Approx(p.input_scaling->scale).epsilon(1e-12));
   const DesignEvaluator ev(DesignMap(p.model, p.design), p.objective, p.constraints);
   const Eigen::VectorXd x = p.design.values();
   const double before = ev.objective(Eigen::VectorXd::Zero(x.size())), after = ev.objective(x);
@@ -131,7 +136,7 @@ TEST_CASE("evaluate: evaluation.json has the documented keys and the library's n
   CHECK(j["baseline"]["hand_tremor_band_mean_mm"].is_number());
   // tremor.csv: one row per design, DOF and frequency.
   const auto csv = lines_of(test::read_text(dir + "/out/tremor.csv"));
-  CHECK(csv.front() == "design,dof,frequency_hz,tremor_before_mrad,tremor_after_mrad,ratio");
+  CHECK(csv.front() == "design,dof,frequency_hz,tremor_before_deg,tremor_after_deg,ratio");
   CHECK(csv.size() == 1 + 4 * 7 * nf);
   for (const char* f : {"report.md", "tremor_band_mean.csv", "tremor_spectrum.csv", "objective_per_frequency.csv", "constraints.csv",
                         "fig_tremor_band_mean.gp"})

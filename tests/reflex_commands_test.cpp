@@ -46,8 +46,9 @@ TEST_CASE("problems/default_reflex.json: the committed closed-loop ranking is a 
     INFO(p["label"]);
     CHECK(p["reduction_percent"].get<double>() == Approx(reductions.at(p["label"].get<std::string>())).epsilon(1e-6));
   }
-  // The closed loop changes the answer's numbers: the reflexes amplify the 6 Hz tremor here.
-  CHECK(fresh["baseline_objective"].get<double>() > 1.1 * open_default["baseline_objective"].get<double>());
+  // The closed loop changes the answer's numbers: the reflexes amplify the 6 Hz tremor here (the
+  // default problem's own input is scaled to a patient's tremor, so compare with this run's open loop).
+  CHECK(fresh["baseline_objective"].get<double>() > 1.1 * fresh["open_loop"]["baseline_objective"].get<double>());
   fs::remove_all(dir);
 }
 

@@ -14,7 +14,7 @@ do for [terminal_index = 1:2] {
   set grid back lc rgb "#e4e4e4" lw 1 dt 1
   set title "Objective at each of its frequencies"
   set xlabel "frequency (Hz)"
-  set ylabel "J(w) (rad)"
+  set ylabel "J(w) (deg)"
   set yrange [0:*]
   set key outside right
   plot "objective_per_frequency.csv" using (column("frequency_hz")):(column("baseline")) with linespoints pt 7 ps 0.6 lw 2.5 dt 1 lc rgb "#999999" title "baseline", \

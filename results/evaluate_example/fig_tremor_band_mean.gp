@@ -13,7 +13,7 @@ do for [terminal_index = 1:2] {
   set tics nomirror out scale 0.6
   set grid back lc rgb "#e4e4e4" lw 1 dt 1
   set title "Tremor per DOF, mean over 4–12 Hz (33 frequencies)"
-  set ylabel "band-mean tremor (mrad)"
+  set ylabel "band-mean tremor (deg, peak)"
   set yrange [0:*]
   set key top left
   set style data histograms

@@ -6,7 +6,7 @@ do for [terminal_index = 1:2] {
   if (terminal_index == 1) { set terminal svg size 1200,680 fixed noenhanced font "Arial,11" background rgb "white"; set output "fig_tremor_spectrum.svg" }
   if (terminal_index == 2) { set terminal pngcairo size 1200,680 noenhanced font "Arial,10" background rgb "white"; set output "fig_tremor_spectrum.png" }
   reset
-  set multiplot layout 2,4 rowsfirst title "Tremor against frequency (mrad): baseline (grey) and designs" margins 0.08,0.98,0.1,0.9 spacing 0.05,0.12
+  set multiplot layout 2,4 rowsfirst title "Tremor against frequency (deg, peak): baseline (grey) and designs" margins 0.08,0.98,0.1,0.9 spacing 0.05,0.12
   reset
   set datafile separator comma
   set datafile missing "nan"
@@ -15,7 +15,7 @@ do for [terminal_index = 1:2] {
   set grid back lc rgb "#e4e4e4" lw 1 dt 1
   set title "SFE"
   set xlabel "frequency (Hz)"
-  set ylabel "tremor (mrad)"
+  set ylabel "tremor (deg, peak)"
   set logscale y
   set format y "%g"
   unset key
@@ -80,7 +80,7 @@ do for [terminal_index = 1:2] {
   set grid back lc rgb "#e4e4e4" lw 1 dt 1
   set title "FPS"
   set xlabel "frequency (Hz)"
-  set ylabel "tremor (mrad)"
+  set ylabel "tremor (deg, peak)"
   set logscale y
   set format y "%g"
   unset key

@@ -1,6 +1,8 @@
 // Shared pieces of the command-line front end.
 #pragma once
 
+#include "tremor/problem/intervention_problem.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -72,5 +74,9 @@ struct FolderOptions {
 void add_folder_options(CLI::App* sub, FolderOptions& options, const std::string& problem_help);
 /// Seconds elapsed since `start` (steady clock), for the commands' closing line.
 double seconds_since(std::chrono::steady_clock::time_point start);
+
+/// An intervention problem read, with its input scaled to its patient's measured tremor when it
+/// states one (objective/input/match); what evaluate, sweep and optimise run.
+InterventionProblem load_problem_in_patient_units(const std::string& path);
 
 }  // namespace tremor::cli

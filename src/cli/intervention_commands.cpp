@@ -7,6 +7,7 @@
 #include "tremor/report/evaluation_report.hpp"
 #include "tremor/report/sweep_report.hpp"
 #include "tremor/studies/evaluation_study.hpp"
+#include "tremor/studies/patient_input.hpp"
 #include "tremor/studies/sweep_study.hpp"
 
 #include <chrono>
@@ -29,6 +30,12 @@ constexpr const char* intervention_problem_help =
 
 }  // namespace
 
+InterventionProblem load_problem_in_patient_units(const std::string& path) {
+  InterventionProblem problem = load_intervention_problem(path);
+  scale_input_to_patient(problem);
+  return problem;
+}
+
 Command add_evaluate(CLI::App& app) {
   auto o = std::make_shared<FolderOptions>();
   CLI::App* sub = app.add_subcommand(
@@ -39,7 +46,9 @@ Command add_evaluate(CLI::App& app) {
       "model has a hand Jacobian) as the band mean and at each report frequency before and after, every\n"
       "constraint value c with its name and whether it is satisfied (c <= 0), the added mass (kg) and the\n"
       "weakness (sum of reduction x peak force, N), and the objective in each of the problem's postures.\n"
-      "The problem file's keys used: model, objective {phases, input, output, frequency}, constraints\n"
+      "The problem file's keys used: model, objective {phases, input {distribution, unit (a.u. or percent_mvc),\n"
+      "amplitude(s), phases_deg, match (the patient's measured tremor the input is scaled to)}, output, frequency},\n"
+      "report_amplitude (peak or rms), constraints\n"
       "{voluntary {band_hz, max_loss}, max_added_mass_kg, max_weakness_N}, interventions [joint_impedance\n"
       "{dof, inertia, damping, stiffness} | point_mass {mass_kg, radius_of_gyration_m} | muscle_gain\n"
       "{muscle, reduction}; each amount a number or {value, lower, upper}], postures {models, combine},\n"
@@ -57,7 +66,7 @@ Command add_evaluate(CLI::App& app) {
               if (!o->quiet) progress("evaluate: " + line);
             };
             say("reading " + o->problem);
-            const InterventionProblem problem = load_intervention_problem(o->problem);
+            const InterventionProblem problem = load_problem_in_patient_units(o->problem);
             if (problem.design.interventions.empty())  // refused before the results folder is made
               throw InputError(problem.path, "/interventions", "an \"interventions\" list with at least one intervention to evaluate", "none");
             const std::string out = o->out.empty() ? "results/" + problem.name : o->out;
@@ -128,7 +137,7 @@ Command add_sweep(CLI::App& app) {
             std::vector<double> band;
             if (!o->band.empty()) band = parse_band(o->band);
             say("reading " + o->problem);
-            InterventionProblem problem = load_intervention_problem(o->problem);
+            InterventionProblem problem = load_problem_in_patient_units(o->problem);
             if (!o->scales.empty()) problem.sweep.scales = o->scales;
             if (!band.empty()) problem.sweep.frequencies_hz = band;
             if (o->no_hand_mass) problem.sweep.include_hand_mass = false;

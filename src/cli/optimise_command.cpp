@@ -31,7 +31,7 @@ Command add_optimise(CLI::App& app) {
   sub->add_option("--threads", o->threads, "Placements optimised at once (default: the problem's, 2)")->check(integer_in(1, 64));
   return {sub, [o]() {
             const auto start = std::chrono::steady_clock::now();
-            InterventionProblem problem = load_intervention_problem(o->problem);
+            InterventionProblem problem = load_problem_in_patient_units(o->problem);
             if (!problem.search)
               throw InputError(o->problem, "/candidates", "a list of candidate interventions for optimise", "none");
             if (!o->library.empty()) {

@@ -270,17 +270,28 @@ void check_jacobian(const Node& node, const LimbModel& model, const std::string&
 /// "objective/input": the tremor's amplitude (uniform, or given per muscle with a default for the
 /// others) and, for the given phase assumption, its phase per muscle.
 void read_objective_input(const Node& in, const LimbModel& model, TremorObjectiveSpec& s) {
-  in.allow_only({"distribution", "amplitudes", "default_amplitude", "phases_deg"});
+  in.allow_only({"distribution", "unit", "amplitude", "amplitudes", "default_amplitude", "phases_deg", "match"});
   std::string dist = in.find("distribution") ? in.at("distribution").string() : (in.find("amplitudes") ? "given" : "uniform");
   if (dist != "uniform" && dist != "given") in.at("distribution").fail("\"uniform\" or \"given\"");
-  const double fallback = in.find("default_amplitude") ? in.at("default_amplitude").non_negative_number() : (dist == "given" ? 0.0 : 1.0);
-  s.input_amplitude = Eigen::VectorXd::Constant(model.muscle_count(), dist == "uniform" ? 1.0 : fallback);
+  // Amplitudes in a.u. (1 = the muscle's full peak force) or in %MVC (100 = 1 a.u.).
+  double per_unit = 1.0;
+  if (auto u = in.find("unit")) {
+    const std::string unit = u->string();
+    if (unit == "percent_mvc") per_unit = 0.01;
+    else if (unit != "a.u.") u->fail("\"a.u.\" (1 = the muscle's full peak force) or \"percent_mvc\" (100 = 1 a.u.)");
+  }
+  if (auto a = in.find("amplitude"))
+    if (dist != "uniform") a->fail("no \"amplitude\" with per-muscle amplitudes (use \"default_amplitude\")", "\"amplitude\" with " + dist);
+  const double uniform = in.find("amplitude") ? in.at("amplitude").positive_number() * per_unit : 1.0;
+  const double fallback =
+      in.find("default_amplitude") ? in.at("default_amplitude").non_negative_number() * per_unit : (dist == "given" ? 0.0 : uniform);
+  s.input_amplitude = Eigen::VectorXd::Constant(model.muscle_count(), dist == "uniform" ? uniform : fallback);
   if (auto a = in.find("amplitudes")) {
     a->expect_object();
     for (auto it = a->json().begin(); it != a->json().end(); ++it) {
       const Node item = a->at(it.key());
       check_place(item, InterventionKind::muscle_gain, it.key(), model);
-      s.input_amplitude(model.muscle_index(it.key())) = item.non_negative_number();
+      s.input_amplitude(model.muscle_index(it.key())) = item.non_negative_number() * per_unit;
     }
   }
   // No tremor in any muscle: the objective would be zero whatever the design.
@@ -355,6 +366,61 @@ void read_objective_frequency(const Node& f, TremorObjectiveSpec& s) {
     s.smooth_max_power = p->number();
     if (s.smooth_max_power < 1) p->fail("a power of at least 1");
   }
+}
+
+/// "objective/input/match": the patient's measured tremor the input is scaled to. Its frequency
+/// defaults to the objective's when that is a single one.
+PatientTremor read_patient_tremor(const Node& m, const LimbModel& model, const std::string& model_path, const TremorObjectiveSpec& objective) {
+  m.expect_object();
+  m.allow_only({"quantity", "dof", "amplitude", "frequency_hz", "spectrum", "statistic", "source"});
+  PatientTremor t;
+  const Node q = m.at("quantity");
+  const std::string quantity = q.string();
+  if (quantity == "dof_angle_deg") t.quantity = TremorQuantity::dof_angle;
+  else if (quantity == "hand_displacement_mm") t.quantity = TremorQuantity::hand_displacement;
+  else if (quantity == "hand_acceleration_m_s2") t.quantity = TremorQuantity::hand_acceleration;
+  else q.fail("one of dof_angle_deg, hand_displacement_mm, hand_acceleration_m_s2");
+  if (t.quantity == TremorQuantity::dof_angle) {
+    const Node d = m.at("dof");
+    check_place(d, InterventionKind::joint_impedance, d.string(), model);
+    t.dof = d.string();
+  } else {
+    if (auto d = m.find("dof")) d->fail("no \"dof\" for a tremor measured at the hand");
+    if (!model.hand_jacobian) q.fail("a model with a hand Jacobian for a tremor measured at the hand",
+                                     "none in " + model_path + " (model '" + model.name + "')");
+  }
+  if (auto st = m.find("statistic")) {
+    const std::string v = st->string();
+    if (v == "rms") t.statistic = AmplitudeStatistic::rms;
+    else if (v != "peak") st->fail("\"peak\" or \"rms\"");
+  }
+  if (auto src = m.find("source")) t.source = src->string();
+  auto check_frequency = [](const Node& f) {
+    const double hz = f.positive_number();
+    if (hz > defaults::max_frequency_hz) f.fail("a frequency of at most " + defaults::max_frequency_text());
+    return hz;
+  };
+  if (auto sp = m.find("spectrum")) {
+    if (m.has("amplitude") || m.has("frequency_hz")) sp->fail("either \"spectrum\" or \"amplitude\" with \"frequency_hz\", not both");
+    sp->expect_array();
+    if (sp->size() == 0) sp->fail("at least one {frequency_hz, amplitude} entry", "an empty list");
+    for (std::size_t i = 0; i < sp->size(); ++i) {
+      const Node e = sp->at(i);
+      e.expect_object();
+      e.allow_only({"frequency_hz", "amplitude"});
+      t.frequencies_hz.push_back(check_frequency(e.at("frequency_hz")));
+      t.amplitudes.push_back(e.at("amplitude").non_negative_number());
+    }
+    double largest = 0;
+    for (double a : t.amplitudes) largest = std::max(largest, a);
+    if (largest <= 0) sp->fail("a positive amplitude at one frequency at least", "every amplitude 0");
+  } else {
+    t.amplitudes.push_back(m.at("amplitude").positive_number());
+    if (auto f = m.find("frequency_hz")) t.frequencies_hz.push_back(check_frequency(*f));
+    else if (objective.aggregation == FrequencyAggregation::single) t.frequencies_hz.push_back(objective.frequencies_hz.at(0));
+    else m.fail("a \"frequency_hz\" for the measured amplitude (the objective has more than one frequency)", "none");
+  }
+  return t;
 }
 
 TremorObjectiveSpec read_objective(const Node& node, const LimbModel& model) {
@@ -663,7 +729,7 @@ InterventionProblem load_intervention_problem(const std::string& path) {
   const Node root(doc, path, "");
   root.expect_object();
   root.allow_only({"format", "name", "description", "model", "loop", "reflex", "postures", "objective", "constraints", "interventions",
-                   "candidates", "search", "sweep", "report_band_hz", "notes", "reference_answer"});
+                   "candidates", "search", "sweep", "report_band_hz", "report_amplitude", "notes", "reference_answer"});
   const Node format = root.at("format");
   if (format.string() != "tremor-intervention-problem/1") format.fail("\"tremor-intervention-problem/1\"");
   InterventionProblem p;
@@ -684,6 +750,13 @@ InterventionProblem load_intervention_problem(const std::string& path) {
     throw InputError(path, "/objective",
                      "an objective (its \"output\": where tremor is measured, and its \"frequency\": at which frequencies)", "none");
   p.objective = read_objective(root.at("objective"), p.model);
+  if (auto in = root.at("objective").find("input"))
+    if (auto m = in->find("match")) p.patient_tremor = read_patient_tremor(*m, p.model, p.model_path, p.objective);
+  if (auto ra = root.find("report_amplitude")) {
+    const std::string v = ra->string();
+    if (v == "rms") p.report_statistic = AmplitudeStatistic::rms;
+    else if (v != "peak") ra->fail("\"peak\" or \"rms\"");
+  }
   if (auto c = root.find("constraints")) {
     p.constraints = read_constraints(*c);
     if (p.constraints.min_reflex_margin && !p.loop.closed)

@@ -22,6 +22,10 @@ namespace {
 using ordered_json = report_detail::Json;
 using namespace report_detail;
 
+/// Joint tremor as shown (deg, peak or RMS) per rad, and its column suffix.
+double dof_scale(const EvaluationResult& r) { return dof_display(r.statistic); }
+std::string deg_unit(const EvaluationResult& r) { return "deg, " + statistic_word(r.statistic); }
+
 // ---- evaluation.json -------------------------------------------------------------------------
 
 /// evaluation.json "constraints_spec": the limits the problem set (null where it set none).
@@ -121,6 +125,7 @@ std::string evaluation_json(const EvaluationResult& r) {
   j["format"] = "tremor-evaluation-result/1";
   j["problem"] = problem_json(r.problem_name, r.problem_description, r.problem_path, r.model_name, r.model_path);
   j["objective"] = objective_json(r.objective, r.muscles);
+  if (r.input_scaling) j["input_scaling"] = input_scaling_json(*r.input_scaling);
   j["constraints_spec"] = constraints_spec_json(r.constraint_spec);
   j["dofs"] = r.dofs;
   j["report_frequencies_hz"] = r.report_frequencies_hz;
@@ -139,10 +144,11 @@ std::string evaluation_tremor_csv(const EvaluationResult& r) {
       for (std::size_t f = 0; f < r.report_frequencies_hz.size(); ++f) {
         const double before = r.baseline_tremor(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(f));
         const double after = d.tremor(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(f));
-        rows.push_back({csv_label(d.label), r.dofs[i], format_number(r.report_frequencies_hz[f]), format_number(1000 * before),
-                        format_number(1000 * after), format_number(after / before)});
+        rows.push_back({csv_label(d.label), r.dofs[i], format_number(r.report_frequencies_hz[f]), format_number(dof_scale(r) * before),
+                        format_number(dof_scale(r) * after), format_number(after / before)});
       }
-  return csv_table({"design", "dof", "frequency_hz", "tremor_before_mrad", "tremor_after_mrad", "ratio"}, rows);
+  const std::string sfx = r.statistic == AmplitudeStatistic::rms ? "_deg_rms" : "_deg";
+  return csv_table({"design", "dof", "frequency_hz", "tremor_before" + sfx, "tremor_after" + sfx, "ratio"}, rows);
 }
 
 namespace {
@@ -152,15 +158,15 @@ namespace {
 /// The column name of design k (0-based) in the wide CSV files: design_1, design_2, ...
 std::string design_column(std::size_t k) { return "design_" + std::to_string(k + 1); }
 
-/// tremor_band_mean.csv: band-mean tremor per DOF (mrad), baseline then each design.
+/// tremor_band_mean.csv: band-mean tremor per DOF (deg), baseline then each design.
 std::string band_mean_csv(const EvaluationResult& r) {
   std::vector<std::string> header{"dof", "baseline"};
   for (std::size_t k = 0; k < r.designs.size(); ++k) header.push_back(design_column(k));
   const Eigen::VectorXd base_mean = row_means(r.baseline_tremor);
   std::vector<std::vector<std::string>> rows;
   for (std::size_t i = 0; i < r.dofs.size(); ++i) {
-    std::vector<std::string> row{r.dofs[i], format_number(1000 * base_mean(static_cast<Eigen::Index>(i)))};
-    for (const auto& d : r.designs) row.push_back(format_number(1000 * row_means(d.tremor)(static_cast<Eigen::Index>(i))));
+    std::vector<std::string> row{r.dofs[i], format_number(dof_scale(r) * base_mean(static_cast<Eigen::Index>(i)))};
+    for (const auto& d : r.designs) row.push_back(format_number(dof_scale(r) * row_means(d.tremor)(static_cast<Eigen::Index>(i))));
     rows.push_back(std::move(row));
   }
   return csv_table(header, rows);
@@ -170,10 +176,10 @@ std::string band_mean_csv(const EvaluationResult& r) {
 std::string band_mean_description(const EvaluationResult& r) {
   std::vector<std::string> names;
   for (std::size_t k = 0; k < r.designs.size(); ++k) names.push_back(design_column(k) + " = " + r.designs[k].label);
-  return "band-mean tremor per DOF (mrad), baseline then each design (" + join(names, "; ") + ")";
+  return "band-mean tremor per DOF (" + deg_unit(r) + "), baseline then each design (" + join(names, "; ") + ")";
 }
 
-/// tremor_spectrum.csv: tremor (mrad) against frequency, per DOF, baseline then each design.
+/// tremor_spectrum.csv: tremor (deg) against frequency, per DOF, baseline then each design.
 std::string spectrum_csv(const EvaluationResult& r) {
   const std::size_t n = r.dofs.size();
   std::vector<std::string> header{"frequency_hz"};
@@ -184,9 +190,9 @@ std::string spectrum_csv(const EvaluationResult& r) {
   for (std::size_t f = 0; f < r.report_frequencies_hz.size(); ++f) {
     const auto ff = static_cast<Eigen::Index>(f);
     std::vector<std::string> row{format_number(r.report_frequencies_hz[f])};
-    for (std::size_t i = 0; i < n; ++i) row.push_back(format_number(1000 * r.baseline_tremor(static_cast<Eigen::Index>(i), ff)));
+    for (std::size_t i = 0; i < n; ++i) row.push_back(format_number(dof_scale(r) * r.baseline_tremor(static_cast<Eigen::Index>(i), ff)));
     for (const auto& d : r.designs)
-      for (std::size_t i = 0; i < n; ++i) row.push_back(format_number(1000 * d.tremor(static_cast<Eigen::Index>(i), ff)));
+      for (std::size_t i = 0; i < n; ++i) row.push_back(format_number(dof_scale(r) * d.tremor(static_cast<Eigen::Index>(i), ff)));
     rows.push_back(std::move(row));
   }
   return csv_table(header, rows);
@@ -199,8 +205,9 @@ std::string objective_per_frequency_csv(const EvaluationResult& r) {
   std::vector<std::vector<std::string>> rows;
   for (std::size_t f = 0; f < r.objective.frequencies_hz.size(); ++f) {
     const auto ff = static_cast<Eigen::Index>(f);
-    std::vector<std::string> row{format_number(r.objective.frequencies_hz[f]), format_number(r.baseline_objective_per_frequency(ff))};
-    for (const auto& d : r.designs) row.push_back(format_number(d.objective_per_frequency(ff)));
+    const double k = objective_display(r.objective, r.statistic);
+    std::vector<std::string> row{format_number(r.objective.frequencies_hz[f]), format_number(k * r.baseline_objective_per_frequency(ff))};
+    for (const auto& d : r.designs) row.push_back(format_number(k * d.objective_per_frequency(ff)));
     rows.push_back(std::move(row));
   }
   return csv_table(header, rows);
@@ -220,10 +227,10 @@ std::string constraints_csv(const EvaluationResult& r) {
 /// Every CSV file of the evaluation, in the order of the files list.
 void add_data_files(const EvaluationResult& r, Section& s) {
   s.add_data("tremor.csv", evaluation_tremor_csv(r),
-             "tremor per design, DOF and report frequency, before and after (mrad), and their ratio");
+             "tremor per design, DOF and report frequency, before and after (" + deg_unit(r) + "), and their ratio");
   s.add_data("tremor_band_mean.csv", band_mean_csv(r), band_mean_description(r));
   s.add_data("tremor_spectrum.csv", spectrum_csv(r),
-             "tremor (mrad) against frequency: one column per DOF for the baseline and for each design");
+             "tremor (" + deg_unit(r) + ") against frequency: one column per DOF for the baseline and for each design");
   s.add_data("objective_per_frequency.csv", objective_per_frequency_csv(r),
              "the objective at each of its frequencies J(w) (" + unit_of(r.objective) + "), baseline then each design");
   s.add_data("constraints.csv", constraints_csv(r),
@@ -253,7 +260,7 @@ ReportFigure band_mean_figure(const EvaluationResult& r) {
     c.colours.push_back(colours[k]);
   }
   Axis y;
-  y.label = "band-mean tremor (mrad)";
+  y.label = "band-mean tremor (" + deg_unit(r) + ")";
   y.range = "[0:*]";
   Panel p = bar_chart_panel(c, "Tremor per DOF, mean over " + band_text(r.report_frequencies_hz), y);
   p.key = "top left";
@@ -270,7 +277,7 @@ Panel spectrum_panel(const EvaluationResult& r, std::size_t i, std::size_t colum
   Panel p;
   p.title = r.dofs[i];
   p.x.label = "frequency (Hz)";
-  p.y.label = i % columns == 0 ? "tremor (mrad)" : "";
+  p.y.label = i % columns == 0 ? "tremor (" + deg_unit(r) + ")" : "";
   p.y.log = true;
   p.y.format = "%g";
   LineSeries base{"tremor_spectrum.csv", "frequency_hz", "baseline_" + r.dofs[i], key_here ? "baseline" : "", baseline_colour};
@@ -306,7 +313,7 @@ ReportFigure spectrum_figure(const EvaluationResult& r) {
   Multiplot m;
   m.columns = static_cast<int>(cols);
   m.rows = static_cast<int>((n + cols - 1) / cols);
-  m.title = "Tremor against frequency (mrad): baseline (grey) and designs";
+  m.title = "Tremor against frequency (" + deg_unit(r) + "): baseline (grey) and designs";
   m.top = 0.9;
   m.bottom = 0.1;
   m.y_spacing = 0.12;
@@ -367,7 +374,8 @@ Section introduction(const EvaluationResult& r) {
   Section s;
   s.text("Model **" + r.model_name + "** (" + r.model_path + "), problem " + r.problem_path + ". Written by `tremor evaluate`.");
   if (!r.problem_description.empty()) s.text(r.problem_description);
-  s.text("**Objective:** " + objective_text(r.objective, r.muscles) + ". Baseline value **" + sig(r.baseline_objective, 4) + " " +
+  s.text("**Objective:** " + objective_text(r.objective, r.muscles, r.input_scaling) + ". Baseline value **" +
+         sig(objective_display(r.objective, r.statistic) * r.baseline_objective, 4) + " " +
          unit_of(r.objective) + "**.");
   s.text(constraints_paragraph(r.constraint_spec));
   if (r.loop.closed) {
@@ -398,7 +406,8 @@ std::string summary_table(const EvaluationResult& r) {
       active += c.state == ConstraintState::active;
     }
     const std::string met = active ? "met, " + std::to_string(active) + " active" : "all satisfied";
-    std::vector<std::string> row{d.label, sig(r.baseline_objective, 4), sig(d.objective, 4),
+    const double k = objective_display(r.objective, r.statistic);
+    std::vector<std::string> row{d.label, sig(k * r.baseline_objective, 4), sig(k * d.objective, 4),
                                  fixed(reduction_percent(r.baseline_objective, d.objective), 1) + "%", sig(d.added_mass_kg),
                                  sig(d.weakness_n),
                                  d.constraints.empty() ? "–" : (d.feasible ? met : std::to_string(violated) + " violated")};
@@ -460,7 +469,8 @@ std::string variables_table(const DesignAssessment& d) {
 
 /// A design's objective before and after, its added mass and weakness.
 std::string design_objective_line(const EvaluationResult& r, const DesignAssessment& d) {
-  return "Objective " + sig(r.baseline_objective, 4) + " → " + sig(d.objective, 4) + " " + unit_of(r.objective) + " (" +
+  const double k = objective_display(r.objective, r.statistic);
+  return "Objective " + sig(k * r.baseline_objective, 4) + " → " + sig(k * d.objective, 4) + " " + unit_of(r.objective) + " (" +
          fixed(reduction_percent(r.baseline_objective, d.objective), 1) + "% reduction); added mass " + sig(d.added_mass_kg) +
          " kg; weakness " + sig(d.weakness_n) + " N.";
 }
@@ -477,15 +487,16 @@ std::vector<std::string> tremor_row(const std::string& name, const Eigen::Matrix
   return row;
 }
 
-/// A design's tremor per DOF (mrad) and, with a hand Jacobian, hand displacement (mm).
+/// A design's tremor per DOF (deg) and, with a hand Jacobian, hand displacement (mm).
 std::string tremor_table(const EvaluationResult& r, const DesignAssessment& d, const std::vector<std::size_t>& shown) {
-  std::vector<std::string> header{"DOF", "band mean before (mrad)", "after", "change"};
+  std::vector<std::string> header{"DOF", "band mean before (" + deg_unit(r) + ")", "after", "change"};
   for (std::size_t f : shown) header.push_back(hz(r.report_frequencies_hz[f]) + " Hz before → after");
   std::vector<std::vector<std::string>> rows;
   for (std::size_t i = 0; i < r.dofs.size(); ++i)
-    rows.push_back(tremor_row(r.dofs[i], r.baseline_tremor, d.tremor, static_cast<Eigen::Index>(i), 1000, shown));
+    rows.push_back(tremor_row(r.dofs[i], r.baseline_tremor, d.tremor, static_cast<Eigen::Index>(i), dof_scale(r), shown));
   if (has_hand(r)) {
-    rows.push_back(tremor_row("hand (mm)", r.baseline_hand_tremor_mm, d.hand_tremor_mm, 0, 1, shown));
+    rows.push_back(tremor_row("hand (mm, " + statistic_word(r.statistic) + ")", r.baseline_hand_tremor_mm, d.hand_tremor_mm, 0,
+                              hand_display(r.statistic), shown));
   }
   return table_block(header, rows);
 }
@@ -561,7 +572,7 @@ Section design_section(const EvaluationResult& r, std::size_t k, const std::vect
   s.text("Interventions switched on: " + join(d.interventions) + ".");
   s.text(variables_table(d));
   s.text(design_objective_line(r, d));
-  s.text(std::string("Tremor per DOF (mrad") + (has_hand(r) ? "; hand displacement in mm" : "") +
+  s.text("Tremor per DOF (" + deg_unit(r) + (has_hand(r) ? "; hand displacement in mm" : "") +
          "), band mean and at some report frequencies (every frequency is in tremor.csv and evaluation.json):");
   s.text(tremor_table(r, d, shown));
   if (!d.constraints.empty()) {

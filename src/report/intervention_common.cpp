@@ -44,7 +44,7 @@ Eigen::VectorXd row_means(const Eigen::MatrixXd& m) {
 
 // ---- the objective, in words and in JSON ------------------------------------------------------
 
-std::string objective_text(const TremorObjectiveSpec& s, const std::vector<std::string>& muscles) {
+std::string objective_text(const TremorObjectiveSpec& s, const std::vector<std::string>& muscles, const std::optional<InputScaling>& scaling) {
   std::vector<std::string> outs;
   bool unit_weights = true;
   for (Eigen::Index i = 0; i < s.output_weights.size(); ++i)
@@ -60,16 +60,13 @@ std::string objective_text(const TremorObjectiveSpec& s, const std::vector<std::
     w = " (weights " + join(ws) + ")";
   }
   std::string t = (s.hand_output ? std::string("hand displacement (mm; each muscle's displacement vector measured by its length, whatever the frame)")
-                                 : "tremor (rad), sum over " + join_and(outs) + w);
+                                 : "tremor (deg), sum over " + join_and(outs) + w);
   switch (s.phases) {
     case PhaseAssumption::sum: t += "; muscle components added in magnitude (phases aligned, the paper's worst case)"; break;
     case PhaseAssumption::rms: t += "; muscle components added in power (independent random phases)"; break;
     case PhaseAssumption::given: t += "; muscle components added with the given phases"; break;
   }
-  const bool uniform = s.input_amplitude.size() > 0 && (s.input_amplitude.array() == s.input_amplitude(0)).all();
-  t += uniform ? "; uniform input (" + sig(s.input_amplitude.size() ? s.input_amplitude(0) : 1.0) + " a.u. in each of the " +
-                     std::to_string(muscles.size()) + " muscles)"
-               : "; per-muscle input amplitudes";
+  t += "; " + input_text(s, muscles.size(), scaling);
   switch (s.aggregation) {
     case FrequencyAggregation::single: t += "; at " + hz(s.frequencies_hz[0]) + " Hz"; break;
     case FrequencyAggregation::mean: t += "; mean over " + band_text(s.frequencies_hz); break;
@@ -80,7 +77,7 @@ std::string objective_text(const TremorObjectiveSpec& s, const std::vector<std::
       break;
     case FrequencyAggregation::band_power:
       t += std::string("; band power (the ") + (s.frequency_weights.empty() ? "mean" : "weighted mean") + " of its square, in " +
-           (s.hand_output ? "mm^2" : "rad^2") + ") over " + band_text(s.frequencies_hz);
+           (s.hand_output ? "mm^2" : "deg^2") + ") over " + band_text(s.frequencies_hz);
       break;
   }
   return t;

@@ -5,6 +5,7 @@
 
 #include "json_writer.hpp"
 #include "report_text.hpp"
+#include "units.hpp"
 #include "tremor/objectives/tremor_objective.hpp"
 #include "tremor/report/files.hpp"
 #include "tremor/report/plot.hpp"
@@ -13,6 +14,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,7 +32,8 @@ std::string kind_symbol(const std::string& kind);
 Eigen::VectorXd row_means(const Eigen::MatrixXd& m);
 
 /// The objective in one sentence: outputs and weights, phases, input, frequencies.
-std::string objective_text(const TremorObjectiveSpec& spec, const std::vector<std::string>& muscles);
+std::string objective_text(const TremorObjectiveSpec& spec, const std::vector<std::string>& muscles,
+                           const std::optional<InputScaling>& scaling = std::nullopt);
 Json objective_json(const TremorObjectiveSpec& spec, const std::vector<std::string>& muscles);
 Json problem_json(const std::string& name, const std::string& description, const std::string& file, const std::string& model,
                   const std::string& model_file);
@@ -59,6 +62,6 @@ Json checks_json(const std::vector<ConstraintCheck>& checks);
 /// A ratio with 3 decimals, or more when 3 would show a change as 1.000.
 std::string ratio_text(double ratio);
 /// The unit of the objective's value: "mm" for the hand, "rad" for DOF.
-inline std::string unit_of(const TremorObjectiveSpec& spec) { return spec.hand_output ? "mm" : "rad"; }
+
 
 }  // namespace tremor::report_detail

@@ -7,6 +7,7 @@
 #include "json_writer.hpp"
 #include "report_document.hpp"
 #include "report_text.hpp"
+#include "units.hpp"
 #include "tremor/report/plot.hpp"
 
 #include <algorithm>
@@ -136,6 +137,7 @@ std::string ranking_json(const InterventionProblem& problem, const RankingStudy&
   j["posture_combination"] = to_string(problem.posture_combination);
   add_problem_json(problem, j);
   j["baseline_objective"] = r.baseline_objective;
+  if (problem.input_scaling) j["input_scaling"] = input_scaling_json(*problem.input_scaling);
   j["output_names"] = r.output_names;
   j["baseline_output_tremor"] = to_json(r.baseline_output_tremor);
   j["placement_count"] = r.placements.size();
@@ -214,20 +216,21 @@ namespace {
 
 // ---- figures and their data --------------------------------------------------------------------
 
-/// tremor_band.csv: tremor (mrad) per DOF across the report band, baseline then best placement.
+/// tremor_band.csv: tremor (deg, peak or RMS) per DOF across the report band, baseline then best placement.
 std::string tremor_band_csv(const InterventionProblem& problem, const RankingStudy& study) {
   const std::vector<double>& band = study.report_frequencies_hz;
   const Eigen::MatrixXd& base_t = study.baseline_tremor_rad;
   const Eigen::MatrixXd& best_t = study.best_tremor_rad;
   std::vector<std::string> header{"frequency_hz"};
-  for (const auto& d : problem.model.dof_names) header.push_back("baseline_" + d + "_mrad");
-  for (const auto& d : problem.model.dof_names) header.push_back("best_" + d + "_mrad");
+  for (const auto& d : problem.model.dof_names) header.push_back("baseline_" + d + "_deg");
+  for (const auto& d : problem.model.dof_names) header.push_back("best_" + d + "_deg");
+  const double k = dof_display(problem.report_statistic);
   std::vector<std::vector<std::string>> rows;
   for (std::size_t f = 0; f < band.size(); ++f) {
     const auto ff = static_cast<Eigen::Index>(f);
     std::vector<std::string> row{format_number(band[f])};
-    for (Eigen::Index i = 0; i < base_t.rows(); ++i) row.push_back(format_number(1e3 * base_t(i, ff)));
-    for (Eigen::Index i = 0; i < best_t.rows(); ++i) row.push_back(format_number(1e3 * best_t(i, ff)));
+    for (Eigen::Index i = 0; i < base_t.rows(); ++i) row.push_back(format_number(k * base_t(i, ff)));
+    for (Eigen::Index i = 0; i < best_t.rows(); ++i) row.push_back(format_number(k * best_t(i, ff)));
     rows.push_back(std::move(row));
   }
   return csv_table(header, rows);
@@ -280,10 +283,10 @@ ReportFigure tremor_band_figure(const InterventionProblem& problem) {
     Panel p;
     p.title = dofs[i];
     p.x.label = "frequency (Hz)";
-    p.y.label = i % 4 == 0 ? "tremor (mrad)" : "";
-    LineSeries b{"tremor_band.csv", "frequency_hz", "baseline_" + dofs[i] + "_mrad", "baseline", colours[i]};
+    p.y.label = i % 4 == 0 ? "tremor (deg, " + statistic_word(problem.report_statistic) + ")" : "";
+    LineSeries b{"tremor_band.csv", "frequency_hz", "baseline_" + dofs[i] + "_deg", "baseline", colours[i]};
     b.dash = 2;
-    LineSeries s{"tremor_band.csv", "frequency_hz", "best_" + dofs[i] + "_mrad", "best", colours[i]};
+    LineSeries s{"tremor_band.csv", "frequency_hz", "best_" + dofs[i] + "_deg", "best", colours[i]};
     p.plots = {line_clause(b), line_clause(s)};
     mp.panels.push_back(p);
   }
@@ -298,7 +301,8 @@ Section figures_section(const InterventionProblem& problem, const RankingStudy& 
   Section s;
   s.title = "Figures";
   s.add_data("tremor_band.csv", tremor_band_csv(problem, study),
-             "tremor (mrad) per DOF across the report band, without intervention and with the best placement");
+             "tremor (deg, " + statistic_word(problem.report_statistic) +
+                 ") per DOF across the report band, without intervention and with the best placement");
   s.add_data("reduction.csv", reduction_csv(study.search, table_rows), "the reduction of the objective (%) of each placement listed");
   s.add_figure(reduction_figure(study.search, table_rows));
   s.add_figure(tremor_band_figure(problem));
@@ -402,13 +406,35 @@ std::string best_paragraph(const InterventionProblem& problem, const RankingStud
   return md.str();
 }
 
+/// The baseline in a person's units: the objective (deg or mm), the input (%MVC, and the patient's
+/// tremor it was scaled to), and the hand's tremor with and without the best placement.
+std::string baseline_paragraph(const InterventionProblem& problem, const RankingStudy& study) {
+  const AmplitudeStatistic st = problem.report_statistic;
+  const std::string word = statistic_word(st);
+  std::string t = "Baseline objective: " + sig(objective_display(problem.objective, st) * study.search.baseline_objective, 4) + " " +
+                  unit_of(problem.objective) + " (" + word + "), with the " +
+                  input_text(problem.objective, problem.model.muscle_count(), problem.input_scaling) + ".";
+  if (!problem.input_scaling)
+    t += " Without a measured tremor to scale it to (objective/input/match), read the relative changes: the amplitudes are those of "
+         "that input.";
+  if (study.baseline_hand_mm && study.best_hand_mm) {
+    const double f = study.tremor_frequency_hz, k = hand_display(st);
+    t += " The hand at " + sig(f, 3) + " Hz: " + sig(k * *study.baseline_hand_mm, 3) + " mm (" +
+         sig(k * hand_acceleration_m_s2(*study.baseline_hand_mm, f), 3) + " m/s^2) " + word + " without intervention";
+    if (study.best_placement())
+      t += ", " + sig(k * *study.best_hand_mm, 3) + " mm (" + sig(k * hand_acceleration_m_s2(*study.best_hand_mm, f), 3) +
+           " m/s^2) with the best placement";
+    t += ".";
+  }
+  return t;
+}
+
 /// "## The answer": the baseline, the best placement, how many placements are harmful.
 Section answer_section(const InterventionProblem& problem, const RankingStudy& study) {
   const SearchResult& r = study.search;
   Section s;
   s.title = "The answer";
-  s.text("Baseline objective: " + sig(r.baseline_objective, 4) + (problem.objective.hand_output ? " mm" : " rad") +
-         " (tremor per a.u. of input; a.u. 1 is each muscle's full peak force, so read the relative changes).");
+  s.text(baseline_paragraph(problem, study));
   s.text(best_paragraph(problem, study));
   const std::size_t harmful = harmful_count(r);
   const auto unranked = static_cast<std::size_t>(
@@ -464,7 +490,7 @@ Section ranking_section(const InterventionProblem& problem, const SearchResult& 
 std::string percent_or_dash(double v) { return std::isfinite(v) ? sig(v, 3) + "%" : "-"; }
 
 /// "## Open and closed loop": the closed-loop ranking beside the same search in open loop.
-Section loop_comparison_section(const RankingStudy& study, std::size_t table_rows) {
+Section loop_comparison_section(const InterventionProblem& problem, const RankingStudy& study, std::size_t table_rows) {
   Section s;
   s.title = "Open and closed loop";
   const SearchResult& open = *study.open_loop;
@@ -483,8 +509,11 @@ Section loop_comparison_section(const RankingStudy& study, std::size_t table_row
         << "open-loop optimum's benefit changes sign in closed loop, **margin** where the closed-loop optimum loses margin, "
         << "**unstable** where the open-loop optimum destabilises the loop. " << sign << " placement" << (sign == 1 ? "" : "s")
         << " change sign, " << lose << " lose margin, " << unstable << " open-loop optim" << (unstable == 1 ? "um destabilises" : "a destabilise")
-        << " the loop. The open-loop baseline objective is " << sig(open.baseline_objective, 4) << ", the closed-loop one "
-        << sig(study.search.baseline_objective, 4) << " (same units).";
+        << " the loop. The open-loop baseline objective is "
+        << sig(objective_display(problem.objective, problem.report_statistic) * open.baseline_objective, 4) << " "
+        << unit_of(problem.objective) << ", the closed-loop one "
+        << sig(objective_display(problem.objective, problem.report_statistic) * study.search.baseline_objective, 4) << " "
+        << unit_of(problem.objective) << ".";
   s.text(intro.str());
   std::vector<std::vector<std::string>> rows;
   for (std::size_t i = 0; i < study.comparison.size() && i < table_rows; ++i) {
@@ -603,7 +632,7 @@ void write_ranking_report(const InterventionProblem& problem, const RankingStudy
   sections.push_back(answer_section(problem, study));
   sections.push_back(ranking_section(problem, study.search, options.table_rows));
   if (!study.absorbers.empty()) sections.push_back(absorbers_section(problem, study, options.table_rows));
-  if (study.open_loop) sections.push_back(loop_comparison_section(study, options.table_rows));
+  if (study.open_loop) sections.push_back(loop_comparison_section(problem, study, options.table_rows));
   if (harmful_count(study.search) > 0) sections.push_back(harmful_section(study.search));
   sections.push_back(figures_section(problem, study, options.table_rows));
   write_data(folder, sections);

@@ -378,8 +378,8 @@ std::string intro_markdown(const SweepContext& c) {
   md << ". For each, the tremor at every DOF and frequency of " << band_text(s.frequencies_hz)
      << " is divided by the tremor without it: a **ratio above 1 means the addition increases tremor** (red in the figures), "
         "below 1 that it suppresses it (blue).\n\n";
-  md << "**Objective:** " << objective_text(problem.objective, problem.model.muscle_names()) << "; baseline "
-     << sig(s.baseline_objective, 4) << " " << unit_of(problem.objective) << ". The *weighted ratio* is " << c.weighted_name
+  md << "**Objective:** " << objective_text(problem.objective, problem.model.muscle_names(), problem.input_scaling) << "; baseline "
+     << sig(objective_display(problem.objective, problem.report_statistic) * s.baseline_objective, 4) << " " << unit_of(problem.objective) << ". The *weighted ratio* is " << c.weighted_name
      << " with over without at one frequency, the objective-relevant tremor.\n\n";
   return md.str();
 }

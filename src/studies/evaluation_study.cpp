@@ -48,6 +48,8 @@ EvaluationResult describe_problem(const InterventionProblem& p) {
   r.model_name = p.model.name;
   r.model_path = p.model_path;
   r.objective = resolve(p.objective, p.model);
+  r.input_scaling = p.input_scaling;
+  r.statistic = p.report_statistic;
   r.constraint_spec = p.constraints;
   r.dofs = p.model.dof_names;
   r.muscles = p.model.muscle_names();

@@ -35,6 +35,14 @@ RankingStudy study_of_search(SearchResult search, const InterventionProblem& pro
   Eigen::Index peak = 0;
   baseline.maxCoeff(&peak);
   st.tremor_frequency_hz = objective.frequencies_hz[static_cast<std::size_t>(peak)];
+  if (problem.model.hand_jacobian) {
+    const TremorObjectiveSpec hand = tremor_at_hand(problem.objective, problem.model);
+    const std::vector<double> f{st.tremor_frequency_hz};
+    st.baseline_hand_mm = tremor_per_output(problem.model, hand, f)(0, 0);
+    st.best_hand_mm = st.baseline_hand_mm;
+    if (const PlacementResult* b = st.best_placement())
+      st.best_hand_mm = tremor_per_output(DesignMap(problem.model, b->design), b->design.values(), hand, f)(0, 0);
+  }
   for (std::size_t k = 0; k < st.search.placements.size(); ++k) {
     const PlacementResult& p = st.search.placements[k];
     if (!p.ranked()) continue;

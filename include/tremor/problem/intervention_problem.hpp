@@ -12,6 +12,7 @@
 #include "tremor/optimise/search_spec.hpp"
 #include "tremor/problem/loop_spec.hpp"
 #include "tremor/problem/named_model.hpp"
+#include "tremor/problem/patient_tremor.hpp"
 
 #include <optional>
 #include <string>
@@ -46,6 +47,12 @@ struct InterventionProblem {
   std::vector<NamedModel> postures;
   PostureCombination posture_combination = PostureCombination::mean;
   TremorObjectiveSpec objective;
+  /// "objective/input/match": the patient's measured tremor; the studies scale the objective's
+  /// input to it (scale_input_to_patient() of studies/patient_input.hpp) and record the scale.
+  std::optional<PatientTremor> patient_tremor;
+  std::optional<InputScaling> input_scaling;
+  /// "report_amplitude": tremor amplitudes in reports as peaks (the default) or RMS values.
+  AmplitudeStatistic report_statistic = AmplitudeStatistic::peak;
   ConstraintSpec constraints;
   Design design;                      ///< "interventions": the design `evaluate` assesses
   SweepSpec sweep;

@@ -53,6 +53,8 @@ struct DesignAssessment {
 struct EvaluationResult {
   std::string problem_name, problem_description, problem_path, model_name, model_path;
   TremorObjectiveSpec objective;  ///< resolved
+  std::optional<InputScaling> input_scaling;  ///< the problem's, when its input was scaled to a patient's tremor
+  AmplitudeStatistic statistic = AmplitudeStatistic::peak;  ///< how the reports state amplitudes
   ConstraintSpec constraint_spec;
   std::vector<std::string> dofs, muscles;
   std::vector<double> report_frequencies_hz;

@@ -57,6 +57,9 @@ struct RankingStudy {
   /// The frequency absorbers' tuning ratios refer to: the objective frequency at which the baseline
   /// objective is largest (the only one for the single aggregation).
   double tremor_frequency_hz = 0;
+  /// With a hand Jacobian: the hand's tremor (mm, peak) at tremor_frequency_hz without intervention
+  /// and with the best placement (what a patient's hand and a wearable sensor show).
+  std::optional<double> baseline_hand_mm, best_hand_mm;
   std::vector<AbsorberSummary> absorbers;  ///< every tuned absorber of the ranked placements, in rank order
   /// When the best placement has tuned absorbers: the limb with it, each absorber an extra DOF
   /// (DesignMap::augmented_model), for the time-domain commands (`tremor optimise` writes it as
