@@ -12,4 +12,6 @@ $t evaluate problems/orthosis_cuffs.json --out results/orthosis_cuffs --force --
 for p in default inertia stiffness_orthosis utensil toxin robust_postures nlopt_vs_ipopt absorber absorber_gebai default_reflex; do
   $t optimise "problems/$p.json" --out "results/$p" --force --quiet
 done
+$t fit-input problems/measurements/patient_example.json --model problems/models/corie2019_default.json --out results/fit_input_example --force --quiet
+$t fit-input problems/measurements/patient_series.json --model problems/models/corie2019_default.json --out results/fit_input_series --force --quiet
 echo "regenerated: $(ls results | tr '\n' ' ')"

@@ -182,7 +182,7 @@ TEST_CASE("every shipped limb model validates against the limb-model schema", "[
 }
 
 TEST_CASE("the input schemas use only checked keywords and describe every property", "[schema]") {
-  for (const char* name : {"intervention-problem", "analysis-problem", "limb-model"}) {
+  for (const char* name : {"intervention-problem", "analysis-problem", "limb-model", "measurement"}) {
     INFO(name);
     const json schema = load_json(std::string("problems/schema/") + name + ".schema.json");
     CHECK(schema.value("$schema", "") == "https://json-schema.org/draft/2020-12/schema");

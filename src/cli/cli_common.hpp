@@ -46,6 +46,7 @@ Command add_analyse(CLI::App& app);
 Command add_evaluate(CLI::App& app);
 Command add_sweep(CLI::App& app);
 Command add_optimise(CLI::App& app);
+Command add_fit_input(CLI::App& app);
 
 /// The checks of the commands' numeric options, in the tool's wording ("--dt: expected a positive
 /// number, found nan"): CLI11's own checks let NaN through and print their range in full.

@@ -7,6 +7,7 @@
 #include "tremor/report/evaluation_report.hpp"
 #include "tremor/report/sweep_report.hpp"
 #include "tremor/studies/evaluation_study.hpp"
+#include "tremor/studies/fit_input_study.hpp"
 #include "tremor/studies/sweep_study.hpp"
 
 #include <chrono>
@@ -57,7 +58,9 @@ Command add_evaluate(CLI::App& app) {
               if (!o->quiet) progress("evaluate: " + line);
             };
             say("reading " + o->problem);
-            const InterventionProblem problem = load_intervention_problem(o->problem);
+            InterventionProblem problem = load_intervention_problem(o->problem);
+            if (problem.measurement) say("fitting the input to " + problem.measurement->path);
+            apply_measured_input(problem);
             if (problem.design.interventions.empty())  // refused before the results folder is made
               throw InputError(problem.path, "/interventions", "an \"interventions\" list with at least one intervention to evaluate", "none");
             const std::string out = o->out.empty() ? "results/" + problem.name : o->out;
@@ -129,6 +132,8 @@ Command add_sweep(CLI::App& app) {
             if (!o->band.empty()) band = parse_band(o->band);
             say("reading " + o->problem);
             InterventionProblem problem = load_intervention_problem(o->problem);
+            if (problem.measurement) say("fitting the input to " + problem.measurement->path);
+            apply_measured_input(problem);
             if (!o->scales.empty()) problem.sweep.scales = o->scales;
             if (!band.empty()) problem.sweep.frequencies_hz = band;
             if (o->no_hand_mass) problem.sweep.include_hand_mass = false;

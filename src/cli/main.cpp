@@ -118,7 +118,8 @@ int main(int argc, char** argv) {
   });
   app.set_version_flag("--version", std::string("tremor 0.1.0"));
   std::vector<Command> commands{add_response(app), add_modes(app), add_impulse(app), add_simulate(app), add_derive_jacobian(app),
-                                add_analyse(app), add_evaluate(app), add_sweep(app), add_optimise(app)};
+                                add_analyse(app), add_evaluate(app), add_sweep(app), add_optimise(app),
+                                add_fit_input(app)};
   // The command list of `tremor --help` shows two lines per command; the rest of a long
   // description moves to the end of that command's own --help.
   for (auto& c : commands) {

@@ -5,6 +5,7 @@
 #include "tremor/io/model_io.hpp"
 #include "tremor/optimise/placement_search.hpp"
 #include "tremor/report/ranking_report.hpp"
+#include "tremor/studies/fit_input_study.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -32,6 +33,7 @@ Command add_optimise(CLI::App& app) {
   return {sub, [o]() {
             const auto start = std::chrono::steady_clock::now();
             InterventionProblem problem = load_intervention_problem(o->problem);
+            apply_measured_input(problem);  // a patient's measurement: the objective's input fitted to it
             if (!problem.search)
               throw InputError(o->problem, "/candidates", "a list of candidate interventions for optimise", "none");
             if (!o->library.empty()) {

@@ -1,6 +1,7 @@
 #include "tremor/io/intervention_problem.hpp"
 
 #include "json_reader.hpp"
+#include "tremor/io/measurement.hpp"
 #include "tremor/io/model_io.hpp"
 #include "tremor/optimise/optimiser.hpp"
 #include "tremor/optimise/placement_search.hpp"
@@ -269,8 +270,18 @@ void check_jacobian(const Node& node, const LimbModel& model, const std::string&
 
 /// "objective/input": the tremor's amplitude (uniform, or given per muscle with a default for the
 /// others) and, for the given phase assumption, its phase per muscle.
-void read_objective_input(const Node& in, const LimbModel& model, TremorObjectiveSpec& s) {
-  in.allow_only({"distribution", "amplitudes", "default_amplitude", "phases_deg"});
+void read_objective_input(const Node& in, const LimbModel& model, TremorObjectiveSpec& s, InterventionProblem& p) {
+  if (auto ms = in.find("measurement")) {
+    // A patient's measurement: the input is fitted before the run (apply_measured_input of the
+    // studies); until then uniform. Only the objective's own input phases may stand beside it.
+    in.allow_only({"measurement", "phases_deg"});
+    const std::string mp = resolve_path(p.path, ms->string());
+    p.measurement = load_measurement(mp, model.dof_names, model.muscle_names());
+    for (const auto& f : p.measurement->input_files) p.input_files.push_back(f);
+    s.input_amplitude = Eigen::VectorXd::Ones(model.muscle_count());
+  } else {
+    in.allow_only({"distribution", "amplitudes", "default_amplitude", "phases_deg"});
+  }
   std::string dist = in.find("distribution") ? in.at("distribution").string() : (in.find("amplitudes") ? "given" : "uniform");
   if (dist != "uniform" && dist != "given") in.at("distribution").fail("\"uniform\" or \"given\"");
   const double fallback = in.find("default_amplitude") ? in.at("default_amplitude").non_negative_number() : (dist == "given" ? 0.0 : 1.0);
@@ -294,7 +305,7 @@ void read_objective_input(const Node& in, const LimbModel& model, TremorObjectiv
       s.input_phase_rad(model.muscle_index(it.key())) = item.number() * 3.14159265358979323846 / 180.0;
     }
   }
-  if (s.phases == PhaseAssumption::given && !in.find("phases_deg"))
+  if (s.phases == PhaseAssumption::given && !in.find("phases_deg") && !p.measurement)
     in.fail("\"phases_deg\" (per-muscle phases) for the given phase assumption", "none");
 }
 
@@ -357,7 +368,7 @@ void read_objective_frequency(const Node& f, TremorObjectiveSpec& s) {
   }
 }
 
-TremorObjectiveSpec read_objective(const Node& node, const LimbModel& model) {
+TremorObjectiveSpec read_objective(const Node& node, const LimbModel& model, InterventionProblem& p) {
   node.allow_only({"phases", "input", "output", "frequency"});
   TremorObjectiveSpec s;
   if (auto p = node.find("phases")) {
@@ -367,7 +378,7 @@ TremorObjectiveSpec read_objective(const Node& node, const LimbModel& model) {
       p->fail("one of sum, rms, given");
     }
   }
-  if (auto in = node.find("input")) read_objective_input(*in, model, s);
+  if (auto in = node.find("input")) read_objective_input(*in, model, s, p);
   else if (s.phases == PhaseAssumption::given) node.fail("an \"input\" with \"phases_deg\" for the given phase assumption", "none");
   for (const char* key : {"output", "frequency"})
     if (!node.has(key))
@@ -683,7 +694,7 @@ InterventionProblem load_intervention_problem(const std::string& path) {
   if (!root.has("objective"))
     throw InputError(path, "/objective",
                      "an objective (its \"output\": where tremor is measured, and its \"frequency\": at which frequencies)", "none");
-  p.objective = read_objective(root.at("objective"), p.model);
+  p.objective = read_objective(root.at("objective"), p.model, p);
   if (auto c = root.find("constraints")) {
     p.constraints = read_constraints(*c);
     if (p.constraints.min_reflex_margin && !p.loop.closed)

@@ -11,6 +11,7 @@
 #include "tremor/optimise/placement_search.hpp"
 #include "tremor/optimise/search_spec.hpp"
 #include "tremor/problem/loop_spec.hpp"
+#include "tremor/problem/measurement.hpp"
 #include "tremor/problem/named_model.hpp"
 
 #include <optional>
@@ -46,6 +47,9 @@ struct InterventionProblem {
   std::vector<NamedModel> postures;
   PostureCombination posture_combination = PostureCombination::mean;
   TremorObjectiveSpec objective;
+  /// objective.input.measurement: a patient's measured tremor, whose fitted input replaces the
+  /// objective's input amplitudes before a run (apply_measured_input() of the studies).
+  std::optional<TremorMeasurement> measurement;
   ConstraintSpec constraints;
   Design design;                      ///< "interventions": the design `evaluate` assesses
   SweepSpec sweep;
