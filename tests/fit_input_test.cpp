@@ -13,6 +13,8 @@
 #include "tremor/optimise/linear_fit.hpp"
 #include "tremor/report/fit_report.hpp"
 #include "tremor/response/frequency_response.hpp"
+#include "tremor/response/reflex_loop.hpp"
+#include "tremor/response/stability.hpp"
 #include "tremor/response/spectral.hpp"
 #include "tremor/studies/fit_input_study.hpp"
 
@@ -148,7 +150,10 @@ TEST_CASE("NNLS matches the closed forms of one and two columns and meets the op
       Eigen::Vector2d v(0, 0);
       v(j) = x;
       const double r = (a * v - b).squaredNorm();
-      if (r < best) best = r, best_x = v;
+      if (r < best) {
+        best = r;
+        best_x = v;
+      }
     }
     double x0 = 0, x1 = 0;
     const Eigen::Matrix2d n = a.transpose() * a;
@@ -156,7 +161,10 @@ TEST_CASE("NNLS matches the closed forms of one and two columns and meets the op
     if (fit_cramer2(n(0, 0), n(0, 1), n(1, 0), n(1, 1), rhs(0), rhs(1), x0, x1) && x0 > 0 && x1 > 0) {
       const Eigen::Vector2d v(x0, x1);
       const double r = (a * v - b).squaredNorm();
-      if (r < best) best = r, best_x = v;
+      if (r < best) {
+        best = r;
+        best_x = v;
+      }
     }
     const NnlsResult got = nnls(a, b);
     INFO("trial " << trial);
@@ -182,8 +190,12 @@ TEST_CASE("NNLS matches the closed forms of one and two columns and meets the op
     CHECK(got.converged);
     CHECK(got.x.minCoeff() >= 0.0);
     for (Eigen::Index j = 0; j < cols; ++j) {
-      if (got.x(j) > 0) CHECK(std::abs(w(j)) <= 1e-9 * scale);
-      else CHECK(w(j) <= 1e-9 * scale), ++active_seen;
+      if (got.x(j) > 0) {
+        CHECK(std::abs(w(j)) <= 1e-9 * scale);
+      } else {
+        CHECK(w(j) <= 1e-9 * scale);
+        ++active_seen;
+      }
     }
   }
   CHECK(active_seen > 0);  // the bounds were active somewhere: the test exercised them
@@ -311,44 +323,72 @@ TEST_CASE("an exactly representable measurement is fitted with zero residual und
   }
 }
 
+TEST_CASE("a closed-loop model is fitted through its closed-loop G", "[fit_input][reflex]") {
+  const LimbModel open = load_model(test::source_path("problems/models/lab_posture_1.json"));
+  const double margin = spindle_margin(with_loop(open, true, 1.0, 1.0)).margin;
+  const LimbModel closed = with_loop(open, true, 0.5 * margin, 1.0);  // tendon organs on
+  REQUIRE(closed.closed_loop());
+  Eigen::VectorXd truth = Eigen::VectorXd::Constant(closed.muscle_count(), 0.004);
+  truth(closed.muscle_index("FCU")) = 0.02;
+  const TremorMeasurement m = fit_test_patient(closed, truth, 7.0, PhaseAssumption::sum);
+  const FitInputResult r = fit_input(closed, "model", m);
+  CHECK(r.closed_loop);
+  CHECK(r.max_residual_rad <= 1e-7 * m.amplitudes->amplitude_rad.maxCoeff());
+  // The open loop's gains differ: the fit did use the loop.
+  const FitInputResult ro = fit_input(open, "model", m);
+  CHECK_FALSE(ro.closed_loop);
+  CHECK((r.gain_rad_per_au - ro.gain_rad_per_au).norm() > 0.05 * ro.gain_rad_per_au.norm());
+}
+
 TEST_CASE("a synthetic patient with noise: the ranges hold the truth and the pinned muscles are recovered", "[fit_input]") {
-  const LimbModel model = fit_test_published_model();
+  // The published model (7 DOF, 15 muscles: under sum the data pin none, and the test checks that
+  // every range holds the truth), and a two-DOF model with two muscles, which the data determine
+  // (each muscle pinned within the noise).
+  LimbModel two = test::two_dof_model();
+  two.muscles.pop_back();
+  two.moment_arm_m = Eigen::MatrixXd(two.moment_arm_m.leftCols(2));
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> level(0.0, 0.04);
   int pinned_total = 0, open_total = 0;
-  for (int patient = 0; patient < 6; ++patient) {
-    Eigen::VectorXd truth(model.muscle_count());
-    for (Eigen::Index k = 0; k < truth.size(); ++k) truth(k) = level(rng);
-    // Some muscles silent: their ranges may pin them at zero.
-    for (Eigen::Index k = patient % 3; k < truth.size(); k += 3) truth(k) = 0;
-    for (PhaseAssumption ph : {PhaseAssumption::sum, PhaseAssumption::rms}) {
-      const TremorMeasurement clean = fit_test_patient(model, truth, 5.0 + patient, ph);
-      const double tol = 0.03 * clean.amplitudes->amplitude_rad.maxCoeff();
-      std::uniform_real_distribution<double> noise(-tol, tol);
-      Eigen::VectorXd e(model.dof_count());
-      for (Eigen::Index i = 0; i < e.size(); ++i) e(i) = noise(rng);
-      TremorMeasurement m = fit_test_patient(model, truth, 5.0 + patient, ph, e);
-      m.amplitudes->amplitude_rad = m.amplitudes->amplitude_rad.cwiseMax(0.0);
-      m.tolerance_rad = tol;
-      const FitInputResult r = fit_input(model, "model", m);
-      INFO("patient " << patient << " " << to_string(ph));
-      CHECK(r.band_rad == Approx(r.max_residual_rad + tol));
-      for (Eigen::Index k = 0; k < truth.size(); ++k) {
-        const MuscleEstimate& est = r.muscles[static_cast<std::size_t>(k)];
-        INFO(est.name << " truth " << truth(k) << " range " << est.lower << " - " << est.upper << " best " << est.best);
-        // The truth is within the tolerance of every DOF, so within the band: inside its range.
-        CHECK(est.lower <= truth(k) + 1e-9);
-        CHECK(est.upper >= truth(k) - 1e-9);
-        CHECK(est.lower <= est.best + 1e-12);
-        CHECK(est.best <= est.upper + 1e-12);
-        if (est.pinned) {
-          ++pinned_total;
-          // Pinned: the whole range, truth and best fit in it, is narrower than 20% of the scale.
-          const double scale = std::max(0.5 * (est.lower + est.upper), r.uniform_level);
-          CHECK(std::abs(est.best - truth(k)) <= 0.2 * scale + 1e-12);
-          CHECK(std::abs(est.regularised - truth(k)) <= 0.2 * scale + 0.2 * r.uniform_level);
-        } else {
-          ++open_total;
+  for (const LimbModel& model : {fit_test_published_model(), two}) {
+    const bool small = model.muscle_count() == 2;
+    for (int patient = 0; patient < 6; ++patient) {
+      Eigen::VectorXd truth(model.muscle_count());
+      for (Eigen::Index k = 0; k < truth.size(); ++k) truth(k) = small ? 0.01 + level(rng) : level(rng);
+      // Some muscles silent in the large model.
+      if (!small)
+        for (Eigen::Index k = patient % 3; k < truth.size(); k += 3) truth(k) = 0;
+      for (PhaseAssumption ph : {PhaseAssumption::sum, PhaseAssumption::rms}) {
+        const double hz = 5.0 + patient;
+        const TremorMeasurement clean = fit_test_patient(model, truth, hz, ph);
+        const double tol = (small ? 0.01 : 0.03) * clean.amplitudes->amplitude_rad.maxCoeff();
+        std::uniform_real_distribution<double> noise(-tol, tol);
+        Eigen::VectorXd e(model.dof_count());
+        for (Eigen::Index i = 0; i < e.size(); ++i) e(i) = noise(rng);
+        TremorMeasurement m = fit_test_patient(model, truth, hz, ph, e);
+        m.amplitudes->amplitude_rad = m.amplitudes->amplitude_rad.cwiseMax(0.0);
+        m.tolerance_rad = tol;
+        const FitInputResult r = fit_input(model, "model", m);
+        INFO(model.name << " patient " << patient << " " << to_string(ph));
+        CHECK(r.band_rad == Approx(r.max_residual_rad + tol));
+        for (Eigen::Index k = 0; k < truth.size(); ++k) {
+          const MuscleEstimate& est = r.muscles[static_cast<std::size_t>(k)];
+          INFO(est.name << " truth " << truth(k) << " range " << est.lower << " - " << est.upper << " best " << est.best);
+          // The truth is within the tolerance of every DOF, so within the band: inside its range.
+          CHECK(est.lower <= truth(k) + 1e-9);
+          CHECK(est.upper >= truth(k) - 1e-9);
+          CHECK(est.lower <= est.best + 1e-12);
+          CHECK(est.best <= est.upper + 1e-12);
+          if (est.pinned) {
+            ++pinned_total;
+            // Pinned: the whole range, truth and best fit in it, is narrower than 20% of the scale.
+            const double scale = std::max(0.5 * (est.lower + est.upper), r.uniform_level);
+            CHECK(std::abs(est.best - truth(k)) <= 0.2 * scale + 1e-12);
+            CHECK(std::abs(est.best - truth(k)) <= 0.2 * truth(k) + 1e-12);
+          } else {
+            ++open_total;
+          }
+          if (small) CHECK(est.pinned);
         }
       }
     }

@@ -131,7 +131,9 @@ std::string fit_input_markdown(const FitInputResult& r) {
   md += (r.phases == PhaseAssumption::given ? "A residual is the modulus of the complex difference. " : "") + std::string("Best fit: largest residual ") +
         sig(r.max_residual_rad * rad_to_deg, 3) + " deg, RMS " + sig(r.rms_residual_rad * rad_to_deg, 3) + " deg.\n\n";
   md += "## Inputs\n\n";
-  md += "Seven amplitudes cannot determine fifteen inputs. Each muscle's **range** is the least and the greatest a_k over every "
+  if (r.dofs.size() < r.muscles.size())
+    md += std::to_string(r.dofs.size()) + " measured amplitudes cannot determine " + std::to_string(r.muscles.size()) + " inputs. ";
+  md += "Each muscle's **range** is the least and the greatest a_k over every "
         "input a >= 0 whose tremor lies within the band of " +
         sig(r.band_rad * rad_to_deg, 3) + " deg of every measured DOF (the best fit's largest residual plus the measurement tolerance of " +
         sig(r.tolerance_rad * rad_to_deg, 3) + " deg" + (r.tolerance_is_default ? ", by default 2% of the largest amplitude" : "") +
@@ -147,15 +149,18 @@ std::string fit_input_markdown(const FitInputResult& r) {
         sig(r.lambda, 3) + " (" + sig(r.regularisation, 3) + " times the mean squared column norm of A). It is the estimate an "
         "intervention problem uses when it names this measurement.\n\n";
   std::vector<std::vector<std::string>> mrows;
-  int pinned = 0;
   for (const MuscleEstimate& e : r.muscles) {
-    pinned += e.pinned ? 1 : 0;
     mrows.push_back({e.name, pct(e.best), pct(e.regularised), pct(e.lower), std::isfinite(e.upper) ? pct(e.upper) : "unbounded",
                      status_of(e)});
   }
   md += report_detail::md_table({"muscle", "best fit (%MVC)", "regularised (%MVC)", "range low (%MVC)", "range high (%MVC)", "the data"},
                                 mrows) +
         "\n";
+  bool unbounded = false;
+  for (const MuscleEstimate& e : r.muscles) unbounded = unbounded || !std::isfinite(e.upper);
+  if (unbounded)
+    md += "An unbounded range: some non-negative combination of inputs leaves every measured DOF unchanged (opposing muscles whose "
+          "contributions cancel), so the data set no upper limit on those muscles.\n\n";
   std::vector<std::string> pinned_names, open_names;
   for (const MuscleEstimate& e : r.muscles) (e.pinned ? pinned_names : open_names).push_back(e.name);
   md += "Pinned down by the data: " + (pinned_names.empty() ? std::string("none") : report_detail::join_and(pinned_names)) +
