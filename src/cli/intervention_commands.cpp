@@ -8,6 +8,7 @@
 #include "tremor/report/sweep_report.hpp"
 #include "tremor/studies/evaluation_study.hpp"
 #include "tremor/studies/patient_input.hpp"
+#include "tremor/studies/fit_input_study.hpp"
 #include "tremor/studies/sweep_study.hpp"
 
 #include <chrono>
@@ -32,7 +33,8 @@ constexpr const char* intervention_problem_help =
 
 InterventionProblem load_problem_in_patient_units(const std::string& path) {
   InterventionProblem problem = load_intervention_problem(path);
-  scale_input_to_patient(problem);
+  apply_measured_input(problem);    // objective/input/measurement: the input fitted to a patient's measured tremor
+  scale_input_to_patient(problem);  // objective/input/match: the input scaled to a patient's tremor amplitude
   return problem;
 }
 

@@ -5,6 +5,7 @@
 #include "tremor/io/model_io.hpp"
 #include "tremor/optimise/placement_search.hpp"
 #include "tremor/report/ranking_report.hpp"
+#include "tremor/studies/fit_input_study.hpp"
 
 #include <algorithm>
 #include <chrono>

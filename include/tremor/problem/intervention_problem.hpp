@@ -11,6 +11,7 @@
 #include "tremor/optimise/placement_search.hpp"
 #include "tremor/optimise/search_spec.hpp"
 #include "tremor/problem/loop_spec.hpp"
+#include "tremor/problem/measurement.hpp"
 #include "tremor/problem/named_model.hpp"
 #include "tremor/problem/patient_tremor.hpp"
 
@@ -53,6 +54,9 @@ struct InterventionProblem {
   std::optional<InputScaling> input_scaling;
   /// "report_amplitude": tremor amplitudes in reports as peaks (the default) or RMS values.
   AmplitudeStatistic report_statistic = AmplitudeStatistic::peak;
+  /// objective.input.measurement: a patient's measured tremor, whose fitted input replaces the
+  /// objective's input amplitudes before a run (apply_measured_input() of the studies).
+  std::optional<TremorMeasurement> measurement;
   ConstraintSpec constraints;
   Design design;                      ///< "interventions": the design `evaluate` assesses
   SweepSpec sweep;
