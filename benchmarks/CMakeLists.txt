@@ -12,3 +12,9 @@ target_compile_definitions(tremor_benchmarks PRIVATE TREMOR_SOURCE_DIR="${PROJEC
 add_executable(tremor_optimise_benchmarks optimise_benchmark.cpp)
 target_link_libraries(tremor_optimise_benchmarks PRIVATE tremor_report tremor_io benchmark::benchmark)
 target_compile_definitions(tremor_optimise_benchmarks PRIVATE TREMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Virtual populations: one subject-evaluation, the robust objective over 1,000 subjects, and the
+# whole population ranking of problems/population_default.json on 1 and 2 threads.
+add_executable(tremor_population_benchmarks population_benchmark.cpp)
+target_link_libraries(tremor_population_benchmarks PRIVATE tremor_report tremor_io benchmark::benchmark)
+target_compile_definitions(tremor_population_benchmarks PRIVATE TREMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

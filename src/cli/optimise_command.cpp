@@ -83,6 +83,11 @@ Command add_optimise(CLI::App& app) {
               std::cerr << "optimise: " << result.placements.size() << " placements (" << ranked << " ranked, "
                         << result.placements.size() - static_cast<std::size_t>(ranked) << " outside the constraints or failed), "
                         << result.evaluations << " evaluations, wrote " << folder.target().string() << " in " << seconds << " s\n";
+              if (const auto& pop = study.population; pop && !pop->designs.empty())
+                std::cerr << "optimise: over " << pop->subjects.size() << " virtual subjects (" << pop->redraws << " draws redrawn) the robust best is "
+                          << pop->designs.front().label << " (helps " << 100 * pop->designs.front().helped_fraction << "%, harms "
+                          << 100 * pop->designs.front().harmed_fraction << "%); " << pop->subject_evaluations << " subject evaluations in "
+                          << pop->seconds << " s (" << 1e6 * pop->seconds / static_cast<double>(pop->subject_evaluations) << " us each, wall)\n";
             }
             return 0;
           }};

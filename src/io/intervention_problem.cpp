@@ -1,6 +1,7 @@
 #include "tremor/io/intervention_problem.hpp"
 
 #include "json_reader.hpp"
+#include "population_block.hpp"
 #include "tremor/io/model_io.hpp"
 #include "tremor/optimise/optimiser.hpp"
 #include "tremor/optimise/placement_search.hpp"
@@ -663,7 +664,7 @@ InterventionProblem load_intervention_problem(const std::string& path) {
   const Node root(doc, path, "");
   root.expect_object();
   root.allow_only({"format", "name", "description", "model", "loop", "reflex", "postures", "objective", "constraints", "interventions",
-                   "candidates", "search", "sweep", "report_band_hz", "notes", "reference_answer"});
+                   "candidates", "search", "sweep", "report_band_hz", "population", "notes", "reference_answer"});
   const Node format = root.at("format");
   if (format.string() != "tremor-intervention-problem/1") format.fail("\"tremor-intervention-problem/1\"");
   InterventionProblem p;
@@ -693,6 +694,7 @@ InterventionProblem load_intervention_problem(const std::string& path) {
     for (std::size_t i = 0; i < ivs->size(); ++i) p.design.interventions.push_back(read_intervention(ivs->at(i), p));
   p.search = read_search_spec(root, p);
   if (auto sw = root.find("sweep")) read_sweep(*sw, p.sweep);
+  if (auto pop = root.find("population")) io_detail::read_population(*pop, p);
   p.report_frequencies_hz = root.find("report_band_hz") ? read_band(root.at("report_band_hz"))
                                                         : frequency_grid(defaults::tremor_band_low_hz, defaults::tremor_band_high_hz,
                                                                          defaults::report_band_step_hz);

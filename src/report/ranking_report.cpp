@@ -5,6 +5,7 @@
 #include "tremor/report/ranking_report.hpp"
 
 #include "json_writer.hpp"
+#include "population_report.hpp"
 #include "report_document.hpp"
 #include "report_text.hpp"
 #include "tremor/report/plot.hpp"
@@ -187,6 +188,7 @@ std::string ranking_json(const InterventionProblem& problem, const RankingStudy&
                            {a.rotational ? "max_stroke_deg" : "max_stroke_mm", a.max_stroke}});
     j["absorbers"] = absorbers;
   }
+  if (study.population) j["population"] = population_json(problem, study);
   return j.dump(1) + "\n";
 }
 
@@ -605,7 +607,11 @@ void write_ranking_report(const InterventionProblem& problem, const RankingStudy
   if (!study.absorbers.empty()) sections.push_back(absorbers_section(problem, study, options.table_rows));
   if (study.open_loop) sections.push_back(loop_comparison_section(study, options.table_rows));
   if (harmful_count(study.search) > 0) sections.push_back(harmful_section(study.search));
+  std::vector<Section> population;
+  if (study.population) population = population_sections(problem, study, options.table_rows);
+  if (!population.empty()) sections.push_back(population.front());
   sections.push_back(figures_section(problem, study, options.table_rows));
+  if (population.size() > 1) sections.push_back(population[1]);
   write_data(folder, sections);
   render_section_figures(sections, folder, options.gnuplot, options.plots);
   folder.write("ranking.md", ranking_markdown(problem, sections, options.plots));

@@ -128,7 +128,11 @@ std::vector<LoopComparison> compare_loops(const InterventionProblem& closed, con
 }  // namespace
 
 RankingStudy run_ranking_study(const InterventionProblem& problem, const std::function<void(std::size_t, std::size_t)>& progress) {
-  if (!problem.loop.closed) return study_of_search(search_placements(search_inputs(problem), progress), problem);
+  if (!problem.loop.closed) {
+    RankingStudy st = study_of_search(search_placements(search_inputs(problem), progress), problem);
+    if (problem.population) st.population = run_population_study(problem, st.search, st.best);
+    return st;
+  }
   InterventionProblem closed = problem;
   const LoopSetting loop = close_loop(closed);
   // Twice the placements: the closed loop, then the same search in open loop.

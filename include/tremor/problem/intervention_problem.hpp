@@ -12,6 +12,7 @@
 #include "tremor/optimise/search_spec.hpp"
 #include "tremor/problem/loop_spec.hpp"
 #include "tremor/problem/named_model.hpp"
+#include "tremor/problem/population_problem.hpp"
 
 #include <optional>
 #include <string>
@@ -51,6 +52,8 @@ struct InterventionProblem {
   SweepSpec sweep;
   std::optional<SearchSpec> search;   ///< "candidates" and "search", for `optimise`
   std::vector<double> report_frequencies_hz;  ///< the band shown in reports
+  /// "population": virtual subjects the ranking is also judged over (`optimise` only).
+  std::optional<PopulationProblem> population;
   /// Every file read: the problem, its model and the posture models (a results folder must not
   /// hold any of them, or replacing it would delete them).
   std::vector<std::string> input_files;

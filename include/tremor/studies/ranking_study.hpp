@@ -6,6 +6,7 @@
 #include "tremor/optimise/placement_search.hpp"
 #include "tremor/problem/intervention_problem.hpp"
 #include "tremor/studies/closed_loop.hpp"
+#include "tremor/studies/population_study.hpp"
 
 #include <Eigen/Core>
 
@@ -68,6 +69,8 @@ struct RankingStudy {
   LoopSetting loop;
   std::optional<SearchResult> open_loop;
   std::vector<LoopComparison> comparison;
+  /// With the problem's population block: every ranked placement judged over the virtual subjects.
+  std::optional<PopulationResult> population;
 
   const PlacementResult* best_placement() const { return best ? &search.placements[*best] : nullptr; }
 };
