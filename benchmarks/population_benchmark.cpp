@@ -82,6 +82,19 @@ void BM_robust_objective_1000_subjects(benchmark::State& state) {
 }
 BENCHMARK(BM_robust_objective_1000_subjects)->Unit(benchmark::kMillisecond);
 
+// Drawing and validating the 1,000 subjects (serial: each subject's validation includes the
+// impedance block's poles).
+void BM_sample_population(benchmark::State& state) {
+  const auto& p = population_problem();
+  std::vector<const tremor::LimbModel*> postures;
+  for (const auto& nm : p.population->postures) postures.push_back(&nm.model);
+  for (auto _ : state) {
+    const tremor::PopulationSample s = tremor::sample_population(p.population->sample, postures);
+    benchmark::DoNotOptimize(s.subjects.data());
+  }
+}
+BENCHMARK(BM_sample_population)->Unit(benchmark::kMillisecond);
+
 void BM_population_ranking(benchmark::State& state) {
   tremor::InterventionProblem p = population_problem();
   p.search->threads = static_cast<int>(state.range(0));
