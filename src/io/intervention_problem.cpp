@@ -761,7 +761,7 @@ InterventionProblem load_intervention_problem(const std::string& path) {
   if (!root.has("objective"))
     throw InputError(path, "/objective",
                      "an objective (its \"output\": where tremor is measured, and its \"frequency\": at which frequencies)", "none");
-  p.objective = read_objective(root.at("objective"), p.model);
+  p.objective = read_objective(root.at("objective"), p.model, p);
   if (auto in = root.at("objective").find("input"))
     if (auto m = in->find("match")) p.patient_tremor = read_patient_tremor(*m, p.model, p.model_path, p.objective);
   if (auto ra = root.find("report_amplitude")) {
