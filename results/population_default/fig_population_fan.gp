@@ -14,7 +14,7 @@ do for [terminal_index = 1:2] {
   set grid back lc rgb "#e4e4e4" lw 1 dt 1
   set title "Tremor over 1000 virtual subjects: median and 10-90% band"
   set xlabel "frequency (Hz)"
-  set ylabel "distal tremor, weighted sum of FPS, WFE, WRUD (rad per a.u. of input)"
+  set ylabel "distal tremor, weighted sum of FPS, WFE, WRUD (deg, peak)"
   set key top right
   plot 'population_fan.csv' using 1:(column("without_p10")):(column("without_p90")) with filledcurves fs transparent solid 0.25 noborder lc rgb "#999999" title "without: 10-90%", \
        'population_fan.csv' using 1:(column("with_p10")):(column("with_p90")) with filledcurves fs transparent solid 0.3 noborder lc rgb "#56B4E9" title "with orthosis@WRUD: 10-90%", \

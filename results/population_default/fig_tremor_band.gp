@@ -15,10 +15,10 @@ do for [terminal_index = 1:2] {
   set grid back lc rgb "#e4e4e4" lw 1 dt 1
   set title "SFE"
   set xlabel "frequency (Hz)"
-  set ylabel "tremor (mrad)"
+  set ylabel "tremor (deg, peak)"
   unset key
-  plot "tremor_band.csv" using (column("frequency_hz")):(column("baseline_SFE_mrad")) with lines lw 1.5 dt 2 lc rgb "#E69F00" title "baseline", \
-       "tremor_band.csv" using (column("frequency_hz")):(column("best_SFE_mrad")) with lines lw 1.5 dt 1 lc rgb "#E69F00" title "best"
+  plot "tremor_band.csv" using (column("frequency_hz")):(column("baseline_SFE_deg")) with lines lw 1.5 dt 2 lc rgb "#E69F00" title "baseline", \
+       "tremor_band.csv" using (column("frequency_hz")):(column("best_SFE_deg")) with lines lw 1.5 dt 1 lc rgb "#E69F00" title "best"
   reset
   set datafile separator comma
   set datafile missing "nan"
@@ -28,8 +28,8 @@ do for [terminal_index = 1:2] {
   set title "SAA"
   set xlabel "frequency (Hz)"
   unset key
-  plot "tremor_band.csv" using (column("frequency_hz")):(column("baseline_SAA_mrad")) with lines lw 1.5 dt 2 lc rgb "#56B4E9" title "baseline", \
-       "tremor_band.csv" using (column("frequency_hz")):(column("best_SAA_mrad")) with lines lw 1.5 dt 1 lc rgb "#56B4E9" title "best"
+  plot "tremor_band.csv" using (column("frequency_hz")):(column("baseline_SAA_deg")) with lines lw 1.5 dt 2 lc rgb "#56B4E9" title "baseline", \
+       "tremor_band.csv" using (column("frequency_hz")):(column("best_SAA_deg")) with lines lw 1.5 dt 1 lc rgb "#56B4E9" title "best"
   reset
   set datafile separator comma
   set datafile missing "nan"
@@ -39,8 +39,8 @@ do for [terminal_index = 1:2] {
   set title "SIER"
   set xlabel "frequency (Hz)"
   unset key
-  plot "tremor_band.csv" using (column("frequency_hz")):(column("baseline_SIER_mrad")) with lines lw 1.5 dt 2 lc rgb "#009E73" title "baseline", \
-       "tremor_band.csv" using (column("frequency_hz")):(column("best_SIER_mrad")) with lines lw 1.5 dt 1 lc rgb "#009E73" title "best"
+  plot "tremor_band.csv" using (column("frequency_hz")):(column("baseline_SIER_deg")) with lines lw 1.5 dt 2 lc rgb "#009E73" title "baseline", \
+       "tremor_band.csv" using (column("frequency_hz")):(column("best_SIER_deg")) with lines lw 1.5 dt 1 lc rgb "#009E73" title "best"
   reset
   set datafile separator comma
   set datafile missing "nan"
@@ -50,8 +50,8 @@ do for [terminal_index = 1:2] {
   set title "EFE"
   set xlabel "frequency (Hz)"
   unset key
-  plot "tremor_band.csv" using (column("frequency_hz")):(column("baseline_EFE_mrad")) with lines lw 1.5 dt 2 lc rgb "#0072B2" title "baseline", \
-       "tremor_band.csv" using (column("frequency_hz")):(column("best_EFE_mrad")) with lines lw 1.5 dt 1 lc rgb "#0072B2" title "best"
+  plot "tremor_band.csv" using (column("frequency_hz")):(column("baseline_EFE_deg")) with lines lw 1.5 dt 2 lc rgb "#0072B2" title "baseline", \
+       "tremor_band.csv" using (column("frequency_hz")):(column("best_EFE_deg")) with lines lw 1.5 dt 1 lc rgb "#0072B2" title "best"
   reset
   set datafile separator comma
   set datafile missing "nan"
@@ -60,10 +60,10 @@ do for [terminal_index = 1:2] {
   set grid back lc rgb "#e4e4e4" lw 1 dt 1
   set title "FPS"
   set xlabel "frequency (Hz)"
-  set ylabel "tremor (mrad)"
+  set ylabel "tremor (deg, peak)"
   unset key
-  plot "tremor_band.csv" using (column("frequency_hz")):(column("baseline_FPS_mrad")) with lines lw 1.5 dt 2 lc rgb "#D55E00" title "baseline", \
-       "tremor_band.csv" using (column("frequency_hz")):(column("best_FPS_mrad")) with lines lw 1.5 dt 1 lc rgb "#D55E00" title "best"
+  plot "tremor_band.csv" using (column("frequency_hz")):(column("baseline_FPS_deg")) with lines lw 1.5 dt 2 lc rgb "#D55E00" title "baseline", \
+       "tremor_band.csv" using (column("frequency_hz")):(column("best_FPS_deg")) with lines lw 1.5 dt 1 lc rgb "#D55E00" title "best"
   reset
   set datafile separator comma
   set datafile missing "nan"
@@ -73,8 +73,8 @@ do for [terminal_index = 1:2] {
   set title "WFE"
   set xlabel "frequency (Hz)"
   unset key
-  plot "tremor_band.csv" using (column("frequency_hz")):(column("baseline_WFE_mrad")) with lines lw 1.5 dt 2 lc rgb "#CC79A7" title "baseline", \
-       "tremor_band.csv" using (column("frequency_hz")):(column("best_WFE_mrad")) with lines lw 1.5 dt 1 lc rgb "#CC79A7" title "best"
+  plot "tremor_band.csv" using (column("frequency_hz")):(column("baseline_WFE_deg")) with lines lw 1.5 dt 2 lc rgb "#CC79A7" title "baseline", \
+       "tremor_band.csv" using (column("frequency_hz")):(column("best_WFE_deg")) with lines lw 1.5 dt 1 lc rgb "#CC79A7" title "best"
   reset
   set datafile separator comma
   set datafile missing "nan"
@@ -84,8 +84,8 @@ do for [terminal_index = 1:2] {
   set title "WRUD"
   set xlabel "frequency (Hz)"
   unset key
-  plot "tremor_band.csv" using (column("frequency_hz")):(column("baseline_WRUD_mrad")) with lines lw 1.5 dt 2 lc rgb "#000000" title "baseline", \
-       "tremor_band.csv" using (column("frequency_hz")):(column("best_WRUD_mrad")) with lines lw 1.5 dt 1 lc rgb "#000000" title "best"
+  plot "tremor_band.csv" using (column("frequency_hz")):(column("baseline_WRUD_deg")) with lines lw 1.5 dt 2 lc rgb "#000000" title "baseline", \
+       "tremor_band.csv" using (column("frequency_hz")):(column("best_WRUD_deg")) with lines lw 1.5 dt 1 lc rgb "#000000" title "best"
   unset multiplot
   set output
 }

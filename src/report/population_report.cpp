@@ -4,6 +4,8 @@
 // subject's own tremor without intervention.
 #include "population_report.hpp"
 
+#include "units.hpp"
+
 #include "tremor/report/plot.hpp"
 
 #include <algorithm>
@@ -157,9 +159,10 @@ ReportFigure histogram_figure(const PopulationResult& pop, const std::vector<std
 
 }  // namespace
 
-TremorAxis population_tremor_axis(const PopulationFan& fan) {
-  if (fan.hand) return {"tremor at the hand (mm per a.u. of input)", 1.0};
-  return {"distal tremor, weighted sum of " + join(fan.outputs) + " (rad per a.u. of input)", 1.0};
+TremorAxis population_tremor_axis(const PopulationFan& fan, AmplitudeStatistic statistic) {
+  const std::string word = statistic_word(statistic);
+  if (fan.hand) return {"tremor at the hand (mm, " + word + ")", hand_display(statistic)};
+  return {"distal tremor, weighted sum of " + join(fan.outputs) + " (deg, " + word + ")", dof_display(statistic)};
 }
 
 std::vector<Section> population_sections(const InterventionProblem& problem, const RankingStudy& study, std::size_t table_rows) {
@@ -224,7 +227,7 @@ std::vector<Section> population_sections(const InterventionProblem& problem, con
 
   Section f;
   f.title = "Population figures";
-  const TremorAxis axis = population_tremor_axis(pop.fan);
+  const TremorAxis axis = population_tremor_axis(pop.fan, problem.report_statistic);
   f.add_data("population_ranking.csv", ranking_table_csv(pop), "every ranked placement judged over the population, by the robust objective");
   f.add_data("population_subjects.csv", subjects_csv(pop), "per subject: its parameters and the reduction (%) of the best designs");
   f.add_data("population_fan.csv", fan_csv(pop, axis), "quantiles over the subjects of the tremor across the band, without and with the robust best");

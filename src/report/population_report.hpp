@@ -20,11 +20,11 @@ std::vector<Section> population_sections(const InterventionProblem& problem, con
 Json population_json(const InterventionProblem& problem, const RankingStudy& study);
 
 /// The label and scale of the population's tremor axis (one place, so that units can change):
-/// the objective's weighted outputs, in rad for DOF outputs and mm at the hand.
+/// the objective's weighted outputs, in degrees for DOF outputs and mm at the hand, peak or RMS.
 struct TremorAxis {
   std::string label;
   double scale = 1;
 };
-TremorAxis population_tremor_axis(const PopulationFan& fan);
+TremorAxis population_tremor_axis(const PopulationFan& fan, AmplitudeStatistic statistic);
 
 }  // namespace tremor::report_detail
