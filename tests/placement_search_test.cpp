@@ -314,7 +314,7 @@ TEST_CASE("the ranking does not depend on the thread count and is reproducible",
 }
 
 TEST_CASE("Ipopt on many placements at once: 2 and 4 threads, repeated, give the 1-thread ranking", "[search][ipopt][threads]") {
-  // The default problem's orthosis and utensil placements (8, three starts each), every one solved
+  // The default problem's orthosis and utensil placements (8, one start each), every one solved
   // by Ipopt. Before the solves were serialised, two threads running Ipopt's sequential MUMPS at
   // once crashed or aborted within a few placements. (Without the toxin's 120 placements the test
   // also stays short under the sanitizers.)
@@ -325,6 +325,7 @@ TEST_CASE("Ipopt on many placements at once: 2 and 4 threads, repeated, give the
                              in.search.candidates.end());
   in.search.optimiser.library = "ipopt";
   in.search.optimiser.max_evaluations = 100;
+  in.search.multistart = 1;  // one start per placement: the 8 solves still overlap on every thread
   in.search.threads = 1;
   const SearchResult one = search_placements(in);
   REQUIRE(one.placements.size() == 8);

@@ -416,7 +416,10 @@ std::string baseline_paragraph(const InterventionProblem& problem, const Ranking
   std::string t = "Baseline objective: " + sig(objective_display(problem.objective, st) * study.search.baseline_objective, 4) + " " +
                   unit_of(problem.objective) + " (" + word + "), with the " +
                   input_text(problem.objective, problem.model.muscle_count(), problem.input_scaling) + ".";
-  if (!problem.input_scaling)
+  if (problem.measurement)
+    t += " The input is fitted to the patient's measured tremor (`" + problem.measurement->path +
+         "`: the regularised estimate of `tremor fit-input`), so the amplitudes are the patient's.";
+  else if (!problem.input_scaling)
     t += " Without a measured tremor to scale it to (objective/input/match), read the relative changes: the amplitudes are those of "
          "that input.";
   if (study.baseline_hand_mm && study.best_hand_mm) {
