@@ -170,7 +170,7 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
   }
 }
 
-nlohmann::json read_json_file(const std::string& path) {
+std::string read_text_file(const std::string& path) {
   // A directory opens as an empty stream on Linux; say what it is rather than "empty JSON".
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "a readable file", "a directory");
@@ -178,8 +178,10 @@ nlohmann::json read_json_file(const std::string& path) {
   if (!in) throw InputError(path, "", "a readable file", std::string("none could be opened (") + std::strerror(errno) + ")");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_json_text(text.str(), path);
+  return text.str();
 }
+
+nlohmann::json read_json_file(const std::string& path) { return parse_json_text(read_text_file(path), path); }
 
 std::string pointer_token(const std::string& key) {
   std::string out;

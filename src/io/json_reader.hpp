@@ -18,6 +18,8 @@ namespace tremor::io_detail {
 std::string describe(const nlohmann::json& value);
 
 /// Parses a whole file; throws InputError for an unreadable file or malformed JSON.
+/// A file's whole text; InputError (expected a readable file) for a directory or a file that cannot be opened.
+std::string read_text_file(const std::string& path);
 nlohmann::json read_json_file(const std::string& path);
 nlohmann::json parse_json_text(const std::string& text, const std::string& source);
 

@@ -24,15 +24,6 @@ constexpr double deg = measurement_pi / 180.0;
 /// hour at 1 kHz is 3.6 million.
 constexpr std::size_t max_series_samples = 10000000;
 
-std::string read_whole_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "a readable file", "a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "a readable file", std::string("none could be opened (") + std::strerror(errno) + ")");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -212,7 +203,7 @@ TremorTimeSeries parse_time_series_csv(const std::string& text, const std::strin
 
 TremorMeasurement load_measurement(const std::string& path, const std::vector<std::string>& dof_names,
                                    const std::vector<std::string>& muscle_names) {
-  const std::string text = read_whole_file(path);
+  const std::string text = io_detail::read_text_file(path);
   TremorMeasurement m;
   m.path = path;
   m.name = std::filesystem::path(path).stem().string();
@@ -256,7 +247,7 @@ TremorMeasurement load_measurement(const std::string& path, const std::vector<st
                           std::string("\"") + key + "\"");
     const std::string csv = resolve_relative(path, ts->string());
     if (csv == path) ts->fail("a CSV file other than this one", "'" + ts->string() + "'");
-    m.series = parse_time_series_csv(read_whole_file(csv), csv, dof_names);
+    m.series = parse_time_series_csv(io_detail::read_text_file(csv), csv, dof_names);
     m.input_files.push_back(csv);
     return m;
   }

@@ -306,7 +306,8 @@ DesignEvaluator::DesignEvaluator(DesignMap map, TremorObjectiveSpec spec, Constr
   }
   if (constraints_.min_reflex_margin) {
     if (!map_.base().closed_loop()) throw std::invalid_argument("a reflex-margin constraint needs a closed-loop model");
-    const SpindleMargin margin = spindle_margin(loop_model(map_.design().values()));
+    // Only the first crossing is needed (its stability is the studies' to confirm): no Nyquist counts.
+    const SpindleMargin margin = spindle_margin(loop_model(map_.design().values()), false);
     if (!std::isfinite(margin.margin) || margin.crossings.empty())
       throw std::invalid_argument("a reflex-margin constraint on a loop whose loci never cross the negative real axis");
     base_crossing_ = margin.crossings.front();

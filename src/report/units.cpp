@@ -2,20 +2,7 @@
 
 #include "report_text.hpp"
 
-#include <sstream>
-
 namespace tremor::report_detail {
-
-namespace {
-
-std::string frequency_text(double hz) {
-  std::ostringstream s;
-  s.precision(6);
-  s << hz;
-  return s.str();
-}
-
-}  // namespace
 
 std::string input_text(const TremorObjectiveSpec& s, std::size_t muscles, const std::optional<InputScaling>& scaling) {
   const bool uniform = s.input_amplitude.size() == 0 || (s.input_amplitude.array() == s.input_amplitude(0)).all();
@@ -31,7 +18,7 @@ std::string input_text(const TremorObjectiveSpec& s, std::size_t muscles, const 
                              : p.quantity == TremorQuantity::hand_displacement ? "hand displacement" : "hand acceleration";
     t += ", scaled by " + sig(scaling->scale, 4) + " so that the baseline's " + what + " matches the patient's " +
          (p.amplitudes.size() == 1 ? sig(p.amplitudes[0], 3) + " " + tremor::unit_of(p.quantity) + " " + tremor::to_string(p.statistic) + " at " +
-                                         frequency_text(p.frequencies_hz[0]) + " Hz"
+                                         format_number(p.frequencies_hz[0], 6) + " Hz"
                                    : "spectrum at " + std::to_string(p.amplitudes.size()) + " frequencies (least squares, misfit " +
                                          sig(scaling->misfit_percent, 3) + "%)");
     if (!p.source.empty()) t += " (" + p.source + ")";

@@ -420,26 +420,53 @@ Eigen::VectorXcd pade_poles(const LimbModel& model, int order) {
 
 double pade_margin(const LimbModel& model, int order, double highest, double near) {
   const ReflexFeedback& f = feedback_of(model, "pade_margin");
-  auto stable = [&](double kp) { return pade_poles(with_loop(model, true, kp, f.gto_scale), order).real().maxCoeff() < 0; };
-  if (!stable(0.0)) return 0.0;
-  if (stable(highest)) return std::numeric_limits<double>::infinity();
+  // The spectral abscissa of the Pade model at kP: negative while it is stable.
+  auto abscissa = [&](double kp) { return pade_poles(with_loop(model, true, kp, f.gto_scale), order).real().maxCoeff(); };
+  double f_lo = abscissa(0.0);
+  if (!(f_lo < 0)) return 0.0;
+  double f_hi = abscissa(highest);
+  if (f_hi < 0) return std::numeric_limits<double>::infinity();
   double lo = 0.0, hi = highest;
-  // A bracket: around `near` when it holds one, else found from below by doubling; then bisection.
-  if (near > 0 && near < highest && stable(0.5 * near) && !stable(std::min(2.0 * near, highest))) {
-    lo = 0.5 * near;
-    hi = std::min(2.0 * near, highest);
-  } else {
+  // A bracket: within 10% of `near` when it holds one (a Pade margin is within a few percent of the
+  // exact one), else within a factor of 2, else found from below by doubling.
+  bool bracketed = false;
+  for (double factor : {1.1, 2.0}) {
+    if (!(near > 0 && near * factor < highest)) break;
+    const double a = abscissa(near / factor);
+    if (!(a < 0)) continue;
+    const double b = abscissa(near * factor);
+    if (b < 0) continue;
+    lo = near / factor, f_lo = a, hi = near * factor, f_hi = b;
+    bracketed = true;
+    break;
+  }
+  if (!bracketed) {
     for (double k = 1e-3; k < highest; k *= 2.0) {
-      if (!stable(k)) {
-        hi = k;
+      const double a = abscissa(k);
+      if (!(a < 0)) {
+        hi = k, f_hi = a;
         break;
       }
-      lo = k;
+      lo = k, f_lo = a;
     }
   }
-  while (hi - lo > 1e-8 * hi) {
-    const double mid = 0.5 * (lo + hi);
-    (stable(mid) ? lo : hi) = mid;
+  // The crossing of the abscissa through 0 by false position with the Illinois rule (the value at
+  // an end kept twice is halved, so both ends close in): a dozen eigenvalue solves where bisection
+  // to the same width takes thirty.
+  int kept = 0;  // +1: the low end was kept last time, -1: the high end
+  for (int it = 0; it < 100 && hi - lo > 1e-9 * hi; ++it) {
+    double mid = lo - f_lo * (hi - lo) / (f_hi - f_lo);
+    if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
+    const double a = abscissa(mid);
+    if (a < 0) {
+      lo = mid, f_lo = a;
+      if (kept == -1) f_hi *= 0.5;
+      kept = -1;
+    } else {
+      hi = mid, f_hi = a;
+      if (kept == 1) f_lo *= 0.5;
+      kept = 1;
+    }
   }
   return 0.5 * (lo + hi);
 }

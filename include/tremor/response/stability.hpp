@@ -83,8 +83,9 @@ Eigen::MatrixXd pade_state_matrix(const LimbModel& model, int pade_order);
 /// The eigenvalues of pade_state_matrix() (1/s): the closed loop's poles under that approximation.
 Eigen::VectorXcd pade_poles(const LimbModel& model, int pade_order);
 /// The largest kP for which pade_state_matrix() has every eigenvalue in the open left half-plane,
-/// by bisection to a relative 1e-8 (kP up to `highest`; infinity if stable there). `near`, when
-/// positive, is where to look first (the exact margin: the bracket starts at half and twice it).
+/// where the spectral abscissa crosses 0, by false position (Illinois) to a relative 1e-9 (kP up
+/// to `highest`; infinity if stable there). `near`, when positive, is where to look first (the
+/// exact margin: the bracket starts within 10% of it, then within a factor of 2).
 double pade_margin(const LimbModel& model, int pade_order, double highest = 1e3, double near = 0.0);
 
 }  // namespace tremor
