@@ -154,6 +154,9 @@ if(TREMOR_SANITIZE)
   target_link_libraries(tremor PRIVATE tremor_sanitizer_defaults)
 endif()
 target_compile_options(tremor PRIVATE -Wall -Wextra)
+# The command's files compiled as one (a unity build): each of them parses CLI11, a large header,
+# which was most of their compile time (about 15 s a file under the sanitizers).
+set_target_properties(tremor PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 
 # ---- installation: headers, libraries, the command and a CMake package ------------------------
 # find_package(tremor CONFIG REQUIRED) then link tremor::response (or any other layer).

@@ -87,7 +87,7 @@ Agreement closed_loop_agreement(const LimbModel& model, const PulseTrain& train,
 }
 
 
-TEST_CASE("open loop: the Fourier steady state is simulate()'s last period once the transient has died out", "[reflex][response]") {
+TEST_CASE("open loop: the Fourier steady state is simulate()'s last period once the transient has died out", "[reflex][time]") {
   const LimbModel model = with_loop(lab_posture_1(), false, 0.25, 1.0);  // feedback present, loop open
   const double sigma = slowest_decay_rate(model);
   PulseTrain sine;
@@ -117,7 +117,7 @@ TEST_CASE("open loop: the Fourier steady state is simulate()'s last period once 
 }
 
 TEST_CASE("closed loop, lab posture 1 at kP = 0.25 with tendon organs: the simulation approaches the Fourier steady state as dt shrinks",
-          "[reflex][response]") {
+          "[reflex][time]") {
   const LimbModel model = with_loop(lab_posture_1(), true, 0.25, 1.0);
   PulseTrain train;  // triangle, 5 Hz
   // The closed loop's slowest mode decays at about 0.65 /s (the change from one period to the
@@ -150,7 +150,7 @@ TEST_CASE("closed loop, lab posture 1 at kP = 0.25 with tendon organs: the simul
 }
 
 TEST_CASE("closed loop, one DOF with delays on the grid: no rounding, and second-order agreement with the steady state",
-          "[reflex][response]") {
+          "[reflex][time]") {
   // te = 8 + 1 ms, ta = 12 + 1 ms, t_gto = 2.5 ms: 22 ms and 24.5 ms, multiples of 0.5 and 0.25 ms.
   for (CommandEntry entry : {CommandEntry::muscle, CommandEntry::spinal_cord}) {
     LimbModel model = with_loop(test::one_dof_reflex_model(0.7, 0.008, 0.012, 0.002, 0.0025), true, 40.0, 1.0);
@@ -175,7 +175,7 @@ TEST_CASE("closed loop, one DOF with delays on the grid: no rounding, and second
   }
 }
 
-TEST_CASE("closed loop at kP = 0 with the tendon organs off is simulate() to rounding", "[reflex][response]") {
+TEST_CASE("closed loop at kP = 0 with the tendon organs off is simulate() to rounding", "[reflex][time]") {
   const LimbModel open = lab_posture_1();
   const LimbModel closed = with_loop(open, true, 0.0, 0.0);
   PulseTrain train;
@@ -193,7 +193,7 @@ TEST_CASE("closed loop at kP = 0 with the tendon organs off is simulate() to rou
   CHECK(sim.excitation == record);
 }
 
-TEST_CASE("the time-domain loop refuses bad arguments", "[reflex][response]") {
+TEST_CASE("the time-domain loop refuses bad arguments", "[reflex][time]") {
   const LimbModel model = with_loop(lab_posture_1(), true, 0.25, 1.0);
   const Eigen::MatrixXd good = Eigen::MatrixXd::Zero(10, 15);
   CHECK(test::message_of<std::invalid_argument>([&] { simulate_closed_loop(model, Eigen::MatrixXd::Zero(10, 14), 1e-3); }) ==

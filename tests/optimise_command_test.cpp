@@ -50,12 +50,14 @@ TEST_CASE("tremor optimise refuses a problem without candidates, and a bad libra
   fs::remove_all(dir);
 }
 
-TEST_CASE("every shipped optimise problem: ranking.json is byte-identical at 1, 2 and 4 threads", "[optimise-cli][threads]") {
+// At 1 and 4 threads (2, the default, is what every other optimise test and the committed results
+// run at; a further run here would cost the sanitized suite a third more for no new interleaving).
+TEST_CASE("every shipped optimise problem: ranking.json is byte-identical at 1 and 4 threads", "[optimise-cli][threads]") {
   const std::string dir = test::temp_dir("optimise-threads");
   for (const char* name : {"default", "inertia", "stiffness_orthosis", "utensil", "toxin", "robust_postures", "nlopt_vs_ipopt", "absorber", "absorber_gebai"}) {
     const std::string problem = test::source_path(std::string("problems/") + name + ".json");
     std::string first;
-    for (int threads : {1, 2, 4}) {
+    for (int threads : {1, 4}) {
       const std::string out = dir + "/" + name + "_" + std::to_string(threads);
       const auto r = test::run_cli("optimise \"" + problem + "\" --out \"" + out + "\" --no-plots --quiet --threads " + std::to_string(threads));
       INFO(name << " at " << threads << " threads: " << r.err);

@@ -197,8 +197,12 @@ TEST_CASE("analysis.json of the shipped study validates against its schema and m
     const std::string committed_path = test::source_path(std::string("results/") + name + "/analysis.json");
     INFO(committed_path);
     REQUIRE(std::filesystem::exists(committed_path));
-    const AnalysisProblem q = load_analysis_problem(test::source_path(std::string("problems/") + name + ".json"));
-    const nlohmann::json regenerated = nlohmann::json::parse(analysis_json(run_study(q.model, q.options)));
+    // corie2019 is the study run above.
+    const nlohmann::json regenerated = [&] {
+      if (std::string(name) == "corie2019") return fresh;
+      const AnalysisProblem q = load_analysis_problem(test::source_path(std::string("problems/") + name + ".json"));
+      return nlohmann::json::parse(analysis_json(run_study(q.model, q.options)));
+    }();
     const nlohmann::json committed = nlohmann::json::parse(test::read_text(committed_path));
     CHECK(test::schema_violation(schema, committed) == "");
     CHECK(json_difference(regenerated, committed, 1e-9) == "");

@@ -276,7 +276,8 @@ double aggregate_frequencies(const TremorObjectiveSpec& s, const Eigen::VectorXd
   return 0.0;
 }
 
-DesignEvaluator::DesignEvaluator(DesignMap map, TremorObjectiveSpec spec, ConstraintSpec constraints)
+DesignEvaluator::DesignEvaluator(DesignMap map, TremorObjectiveSpec spec, ConstraintSpec constraints,
+                                 std::optional<LocusCrossing> reflex_crossing)
     : map_(std::move(map)), spec_(resolve(spec, map_.base())), constraints_(std::move(constraints)) {
   output_map_ = output_map_of(map_.base(), spec_);
   if (constraints_.voluntary) {
@@ -306,11 +307,15 @@ DesignEvaluator::DesignEvaluator(DesignMap map, TremorObjectiveSpec spec, Constr
   }
   if (constraints_.min_reflex_margin) {
     if (!map_.base().closed_loop()) throw std::invalid_argument("a reflex-margin constraint needs a closed-loop model");
-    // Only the first crossing is needed (its stability is the studies' to confirm): no Nyquist counts.
-    const SpindleMargin margin = spindle_margin(loop_model(map_.design().values()), false);
-    if (!std::isfinite(margin.margin) || margin.crossings.empty())
-      throw std::invalid_argument("a reflex-margin constraint on a loop whose loci never cross the negative real axis");
-    base_crossing_ = margin.crossings.front();
+    if (reflex_crossing) {
+      base_crossing_ = *reflex_crossing;
+    } else {
+      // Only the first crossing is needed (its stability is the studies' to confirm): no Nyquist counts.
+      const SpindleMargin margin = spindle_margin(loop_model(map_.design().values()), false);
+      if (!std::isfinite(margin.margin) || margin.crossings.empty())
+        throw std::invalid_argument("a reflex-margin constraint on a loop whose loci never cross the negative real axis");
+      base_crossing_ = margin.crossings.front();
+    }
     constraint_names_.push_back("reflex margin");
   }
 }

@@ -110,11 +110,16 @@ Design design_of(const SearchSpec& spec, const Placement& placement) {
 }
 
 PostureSetEvaluator::PostureSetEvaluator(const std::vector<const LimbModel*>& models, const Design& design,
-                                         const TremorObjectiveSpec& objective, const ConstraintSpec& constraints, bool worst_case)
+                                         const TremorObjectiveSpec& objective, const ConstraintSpec& constraints, bool worst_case,
+                                         const std::vector<LocusCrossing>& reflex_crossings)
     : worst_(worst_case) {
   if (models.empty()) throw std::invalid_argument("no model to evaluate");
-  for (const LimbModel* m : models) {
-    evaluators_.emplace_back(DesignMap(*m, design), objective, constraints);
+  if (!reflex_crossings.empty() && reflex_crossings.size() != models.size())
+    throw std::invalid_argument("one reflex crossing per model");
+  for (std::size_t k = 0; k < models.size(); ++k) {
+    const LimbModel* m = models[k];
+    evaluators_.emplace_back(DesignMap(*m, design), objective, constraints,
+                             reflex_crossings.empty() ? std::nullopt : std::optional<LocusCrossing>(reflex_crossings[k]));
     constraint_count_ += evaluators_.back().constraint_count();
   }
   lower_ = design.lower_bounds();
@@ -232,7 +237,7 @@ PlacementResult optimise_placement(const SearchInputs& in, const Placement& plac
   r.placement = placement;
   r.label = placement.label(in.search);
   r.design = design_of(in.search, placement);
-  const PostureSetEvaluator ev(in.models, r.design, in.objective, in.constraints, in.worst_case);
+  const PostureSetEvaluator ev(in.models, r.design, in.objective, in.constraints, in.worst_case, in.reflex_crossings);
   const Eigen::VectorXd lower = r.design.lower_bounds(), upper = r.design.upper_bounds();
   const Eigen::Index n = lower.size();
   // Deterministic starts: the lower bounds (no intervention), then uniform draws seeded by the
@@ -296,8 +301,18 @@ PlacementResult optimise_placement(const SearchInputs& in, const Placement& plac
   return r;
 }
 
-SearchResult search_placements(const SearchInputs& in, const std::function<void(std::size_t, std::size_t)>& progress) {
+SearchResult search_placements(const SearchInputs& inputs, const std::function<void(std::size_t, std::size_t)>& progress) {
   const auto start = std::chrono::steady_clock::now();
+  // A reflex-margin constraint follows each model's first locus crossing: found once here, not
+  // once per placement.
+  SearchInputs in = inputs;
+  if (in.constraints.min_reflex_margin && in.reflex_crossings.empty())
+    for (const LimbModel* m : in.models) {
+      const SpindleMargin margin = spindle_margin(*m, false);
+      if (!std::isfinite(margin.margin) || margin.crossings.empty())
+        throw std::invalid_argument("a reflex-margin constraint on a loop whose loci never cross the negative real axis");
+      in.reflex_crossings.push_back(margin.crossings.front());
+    }
   SearchResult out;
   const std::vector<Placement> placements = enumerate_placements(in.search);
   {

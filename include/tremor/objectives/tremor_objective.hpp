@@ -131,7 +131,10 @@ double aggregate_frequencies(const TremorObjectiveSpec& spec, const Eigen::Vecto
 /// Objective and constraints of a design on one base model.
 class DesignEvaluator {
  public:
-  DesignEvaluator(DesignMap map, TremorObjectiveSpec spec, ConstraintSpec constraints = {});
+  /// `reflex_crossing`: the first locus crossing a reflex-margin constraint follows (none: the
+  /// crossing of the loop at the design's initial values, found here).
+  DesignEvaluator(DesignMap map, TremorObjectiveSpec spec, ConstraintSpec constraints = {},
+                  std::optional<LocusCrossing> reflex_crossing = std::nullopt);
 
   const DesignMap& map() const { return map_; }
   const TremorObjectiveSpec& spec() const { return spec_; }

@@ -43,8 +43,10 @@ Design design_of(const SearchSpec& spec, const Placement& placement);
 /// constraints are those of every posture, stacked.
 class PostureSetEvaluator {
  public:
+  /// `reflex_crossings`: one per model, the crossing a reflex-margin constraint follows (empty:
+  /// each evaluator finds its own).
   PostureSetEvaluator(const std::vector<const LimbModel*>& models, const Design& design, const TremorObjectiveSpec& objective,
-                      const ConstraintSpec& constraints, bool worst_case);
+                      const ConstraintSpec& constraints, bool worst_case, const std::vector<LocusCrossing>& reflex_crossings = {});
   double objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient = nullptr) const;
   void constraints(const Eigen::VectorXd& x, Eigen::VectorXd& values, Eigen::MatrixXd* jacobian) const;
   Eigen::Index constraint_count() const { return constraint_count_; }
@@ -102,6 +104,9 @@ struct SearchInputs {
   TremorObjectiveSpec objective;
   ConstraintSpec constraints;
   SearchSpec search;
+  /// With a reflex-margin constraint: each model's first locus crossing, which the constraint
+  /// follows as a design changes. Empty: search_placements finds them once for every placement.
+  std::vector<LocusCrossing> reflex_crossings;
 };
 
 /// Runs the search on `search.threads` threads; `progress(done, total)` is called from one thread
