@@ -74,7 +74,9 @@ Workspace::Workspace() {
   }
   folder_ = pattern;
   problem_path_ = (fs::path(folder_) / "problem.json").string();
-  fs::copy(fs::path(TREMOR_SOURCE_DIR) / "problems" / "models", fs::path(folder_) / "models", fs::copy_options::recursive);
+  // The files shipped problems name beside the problem: the models, and patients' measurements.
+  for (const char* folder : {"models", "measurements"})
+    fs::copy(fs::path(TREMOR_SOURCE_DIR) / "problems" / folder, fs::path(folder_) / folder, fs::copy_options::recursive);
   workspace_folder = &folder_;
   // A sanitizer's report ends the process without destructors; remove the folder then too.
   __sanitizer_set_death_callback(remove_workspace);
