@@ -16,6 +16,7 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
 endif()
 option(TREMOR_BUILD_TESTS "Build the unit tests" ${_tremor_top})
 option(TREMOR_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ${_tremor_top})
+option(TREMOR_PYTHON "Build the Python module tremor (pybind11, NumPy; scripts/install-python.sh installs it)" OFF)
 option(TREMOR_NATIVE "Compile for the build machine's instruction set (-march=native)" OFF)
 # Checked builds, each in a build folder of its own (scripts/test-sanitizers.sh, scripts/test-fuzz.sh):
 option(TREMOR_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (-O1, assertions on, baseline SIMD kernels only)" OFF)
@@ -175,6 +176,14 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/tremorConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/tremorConfig.cmake ${PROJECT_BINARY_DIR}/tremorConfigVersion.cmake
         DESTINATION ${TREMOR_CMAKE_DIR})
 
+if(TREMOR_PYTHON)
+  # Debian's interpreter, whose NumPy and pytest the module is built and tested against (a python3
+  # earlier on PATH, from a virtual environment or a version manager, is not the one installed to).
+  if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter of the module")
+  endif()
+  add_subdirectory(src/python)
+endif()
 if(TREMOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -15,6 +15,9 @@ packages=(
   libbenchmark-dev
   gnuplot-nox fonts-dejavu-core
   python3
+  # the Python module (scripts/install-python.sh) and its tests: pybind11, NumPy, pytest, and
+  # Matplotlib and pandas for examples/quickstart.py and to_dataframe()
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib python3-pandas
 )
 
 missing=()

@@ -73,3 +73,32 @@ foreach(i RANGE ${catalogue_last})
     set_tests_properties("${test_name}" PROPERTIES DISABLED TRUE)
   endif()
 endforeach()
+
+# The Python module's pytest suite (TREMOR_PYTHON): one CTest case per file of tests/python, run
+# by the module's interpreter against the package assembled in the build tree, with the command
+# built beside it (TREMOR_CLI) for the comparisons. Under the sanitizers the interpreter, which is
+# not instrumented, loads AddressSanitizer's runtime first (LD_PRELOAD), as an instrumented
+# extension needs; its leak check is off there, since the interpreter keeps its objects to the end.
+if(TREMOR_PYTHON)
+  set(python_env
+      PYTHONPATH=${PROJECT_BINARY_DIR}/python
+      TREMOR_CLI=$<TARGET_FILE:tremor>
+      TREMOR_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+      TREMOR_BUILD_DIR=${PROJECT_BINARY_DIR}
+      TREMOR_CMAKE=${CMAKE_COMMAND}
+      MPLBACKEND=Agg
+      PYTHONDONTWRITEBYTECODE=1)
+  if(TREMOR_SANITIZE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_env LD_PRELOAD=${asan_runtime} ASAN_OPTIONS=detect_leaks=0)
+  endif()
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file IN LISTS python_tests)
+    get_filename_component(stem ${file} NAME)
+    add_test(NAME "python: tests/python/${stem}"
+             COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties("python: tests/python/${stem}" PROPERTIES ENVIRONMENT "${python_env}" LABELS python TIMEOUT 600)
+  endforeach()
+endif()

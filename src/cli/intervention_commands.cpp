@@ -8,7 +8,6 @@
 #include "tremor/report/sweep_report.hpp"
 #include "tremor/studies/evaluation_study.hpp"
 #include "tremor/studies/patient_input.hpp"
-#include "tremor/studies/fit_input_study.hpp"
 #include "tremor/studies/sweep_study.hpp"
 
 #include <chrono>
@@ -33,8 +32,7 @@ constexpr const char* intervention_problem_help =
 
 InterventionProblem load_problem_in_patient_units(const std::string& path) {
   InterventionProblem problem = load_intervention_problem(path);
-  apply_measured_input(problem);    // objective/input/measurement: the input fitted to a patient's measured tremor
-  scale_input_to_patient(problem);  // objective/input/match: the input scaled to a patient's tremor amplitude
+  apply_patient_input(problem);  // objective/input/measurement (fitted), then objective/input/match (scaled)
   return problem;
 }
 
@@ -143,24 +141,12 @@ Command add_sweep(CLI::App& app) {
             if (!o->scales.empty()) problem.sweep.scales = o->scales;
             if (!band.empty()) problem.sweep.frequencies_hz = band;
             if (o->no_hand_mass) problem.sweep.include_hand_mass = false;
-            // Refused before the folder is made or anything computed: additions x scales x
-            // frequencies x measured DOF, counted in floating point.
-            const double dofs = static_cast<double>(problem.model.dof_count());
-            const double additions = 3.0 * dofs + (problem.sweep.include_hand_mass && problem.model.hand_jacobian ? 1.0 : 0.0);
-            const double frequencies = problem.sweep.frequencies_hz.empty()
-                                           ? defaults::grid_point_count(defaults::tremor_band_low_hz, defaults::tremor_band_high_hz,
-                                                                        defaults::coarse_band_step_hz)
-                                           : static_cast<double>(problem.sweep.frequencies_hz.size());
-            const double ratios = additions * static_cast<double>(problem.sweep.scales.size()) * frequencies * dofs;
-            if (ratios > defaults::max_sweep_ratios) {
-              const std::string expected = "a sweep of at most " + defaults::count_text(defaults::max_sweep_ratios) +
-                                           " tremor ratios (additions x scales x frequencies x DOF)";
-              const std::string found = defaults::count_text(ratios) + " (" + defaults::count_text(additions) + " x " +
-                                        std::to_string(problem.sweep.scales.size()) + " x " + defaults::count_text(frequencies) + " x " +
-                                        defaults::count_text(dofs) + ")";
+            // Refused before the folder is made or anything computed.
+            if (const SweepSize size = sweep_size(problem); size.too_large()) {
               if (!o->scales.empty() || !o->band.empty())
-                throw UsageError(std::string(o->scales.empty() ? "--band" : "--scales") + ": expected " + expected + ", found " + found);
-              throw InputError(problem.path, "/sweep", expected, found);
+                throw UsageError(std::string(o->scales.empty() ? "--band" : "--scales") + ": expected " + size.expected() + ", found " +
+                                 size.found());
+              throw InputError(problem.path, "/sweep", size.expected(), size.found());
             }
             const std::string out = o->out.empty() ? "results/" + problem.name : o->out;
             const std::vector<std::string> inputs = files_read(problem);

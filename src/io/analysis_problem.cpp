@@ -15,9 +15,7 @@ namespace {
 using io_detail::Node;
 
 std::string resolve(const std::string& problem_path, const std::string& relative) {
-  const std::filesystem::path p(relative);
-  if (p.is_absolute()) return relative;
-  return (std::filesystem::path(problem_path).parent_path() / p).lexically_normal().string();
+  return io_detail::resolve_path(std::filesystem::path(problem_path).parent_path().string(), relative);
 }
 
 PulseTrain read_train(const Node& node, double default_frequency) {

@@ -23,12 +23,6 @@ namespace {
 
 using io_detail::Node;
 
-std::string resolve_path(const std::string& problem_path, const std::string& relative) {
-  const std::filesystem::path p(relative);
-  if (p.is_absolute()) return relative;
-  return (std::filesystem::path(problem_path).parent_path() / p).lexically_normal().string();
-}
-
 std::string list(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -276,7 +270,7 @@ void read_objective_input(const Node& in, const LimbModel& model, TremorObjectiv
     // A patient's measurement: the input is fitted before the run (apply_measured_input of the
     // studies); until then uniform. Only the objective's own input phases may stand beside it.
     in.allow_only({"measurement", "phases_deg"});
-    const std::string mp = resolve_path(p.path, ms->string());
+    const std::string mp = io_detail::resolve_path(p.directory, ms->string());
     p.measurement = load_measurement(mp, model.dof_names, model.muscle_names());
     for (const auto& f : p.measurement->input_files) p.input_files.push_back(f);
     s.input_amplitude = Eigen::VectorXd::Ones(model.muscle_count());
@@ -533,7 +527,7 @@ void read_postures(const Node& ps, InterventionProblem& p) {
   for (std::size_t i = 0; i < models.size(); ++i) {
     const Node item = models.at(i);
     NamedModel nm;
-    const std::string mp = resolve_path(p.path, item.string());
+    const std::string mp = io_detail::resolve_path(p.directory, item.string());
     nm.model = load_model(mp);
     p.input_files.push_back(mp);
     nm.label = nm.model.name;
@@ -734,10 +728,10 @@ void read_sweep(const Node& sw, SweepSpec& sweep) {
   if (auto h = sw.find("hand_mass")) sweep.include_hand_mass = h->boolean();
 }
 
-}  // namespace
-
-InterventionProblem load_intervention_problem(const std::string& path) {
-  const nlohmann::json doc = io_detail::read_json_file(path);
+/// The problem in `doc`: `source` names it in errors, relative paths resolve in `directory`, and
+/// `source` is one of the files read when `source_is_file`.
+InterventionProblem read_problem(const nlohmann::json& doc, const std::string& source, const std::string& directory, bool source_is_file) {
+  const std::string& path = source;
   const Node root(doc, path, "");
   root.expect_object();
   root.allow_only({"format", "name", "description", "model", "loop", "reflex", "postures", "objective", "constraints", "interventions",
@@ -746,11 +740,13 @@ InterventionProblem load_intervention_problem(const std::string& path) {
   if (format.string() != "tremor-intervention-problem/1") format.fail("\"tremor-intervention-problem/1\"");
   InterventionProblem p;
   p.path = path;
+  p.directory = directory;
   p.name = root.at("name").string();
   if (auto d = root.find("description")) p.description = d->string();
-  p.model_path = resolve_path(path, root.at("model").string());
+  p.model_path = io_detail::resolve_path(p.directory, root.at("model").string());
   p.model = load_model(p.model_path);
-  p.input_files = {p.path, p.model_path};
+  if (source_is_file) p.input_files.push_back(p.path);
+  p.input_files.push_back(p.model_path);
   if (auto ps = root.find("postures")) read_postures(*ps, p);
   p.loop = io_detail::read_loop(root, p.model, p.model_path);
   if (p.loop.closed)
@@ -783,6 +779,17 @@ InterventionProblem load_intervention_problem(const std::string& path) {
                                                         : frequency_grid(defaults::tremor_band_low_hz, defaults::tremor_band_high_hz,
                                                                          defaults::report_band_step_hz);
   return p;
+}
+
+}  // namespace
+
+InterventionProblem load_intervention_problem(const std::string& path) {
+  const std::string directory = std::filesystem::path(path).parent_path().string();
+  return read_problem(io_detail::read_json_file(path), path, directory, true);
+}
+
+InterventionProblem parse_intervention_problem(const std::string& json_text, const std::string& source, const std::string& directory) {
+  return read_problem(io_detail::parse_json_text(json_text, source), source, directory, false);
 }
 
 }  // namespace tremor

@@ -181,6 +181,12 @@ std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
+std::string resolve_path(const std::string& directory, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  if (p.is_absolute()) return relative;
+  return (std::filesystem::path(directory) / p).lexically_normal().string();
+}
+
 nlohmann::json read_json_file(const std::string& path) { return parse_json_text(read_text_file(path), path); }
 
 std::string pointer_token(const std::string& key) {

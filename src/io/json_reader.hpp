@@ -22,6 +22,8 @@ std::string describe(const nlohmann::json& value);
 std::string read_text_file(const std::string& path);
 nlohmann::json read_json_file(const std::string& path);
 nlohmann::json parse_json_text(const std::string& text, const std::string& source);
+/// `relative` as it stands when absolute, else inside `directory` (a problem file's folder).
+std::string resolve_path(const std::string& directory, const std::string& relative);
 
 class Node {
  public:

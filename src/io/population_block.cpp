@@ -10,12 +10,6 @@ namespace tremor::io_detail {
 
 namespace {
 
-std::string resolved(const std::string& problem_path, const std::string& relative) {
-  const std::filesystem::path p(relative);
-  if (p.is_absolute()) return relative;
-  return (std::filesystem::path(problem_path).parent_path() / p).lexically_normal().string();
-}
-
 std::string text(double v) {
   std::ostringstream s;
   s << v;
@@ -52,7 +46,7 @@ void read_population(const Node& node, InterventionProblem& p) {
     if (ps->size() == 0) ps->fail("at least one posture model");
     for (std::size_t i = 0; i < ps->size(); ++i) {
       const Node item = ps->at(i);
-      const std::string path = resolved(p.path, item.string());
+      const std::string path = io_detail::resolve_path(p.directory, item.string());
       NamedModel nm;
       nm.model = load_model(path);
       nm.label = nm.model.name;

@@ -327,20 +327,31 @@ SearchResult search_placements(const SearchInputs& inputs, const std::function<v
   std::mutex progress_mutex;
   std::exception_ptr failure;
   std::mutex failure_mutex;
+  // A failure, or an exception from `progress` (a caller cancelling the search), stops every
+  // worker after the placement it is optimising; the first exception is rethrown.
+  std::atomic<bool> stop{false};
+  auto fail = [&]() {
+    std::lock_guard<std::mutex> lock(failure_mutex);
+    if (!failure) failure = std::current_exception();
+    stop = true;
+  };
   auto worker = [&]() {
-    while (true) {
+    while (!stop) {
       const std::size_t i = next.fetch_add(1);
       if (i >= placements.size()) return;
       try {
         results[i] = optimise_placement(in, placements[i], i, out.baseline_objective);
       } catch (...) {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
+        fail();
       }
       const std::size_t d = ++done;
-      if (progress) {
+      if (progress && !stop) {
         std::lock_guard<std::mutex> lock(progress_mutex);
-        progress(d, placements.size());
+        try {
+          progress(d, placements.size());
+        } catch (...) {
+          fail();
+        }
       }
     }
   };

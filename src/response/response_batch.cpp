@@ -128,14 +128,15 @@ int ResponseBatch::lanes() { return batch_kernel().lanes; }
 
 bool ResponseBatch::uses_symmetric_sweep() const { return storage_->symmetric; }
 
-void ResponseBatch::full(const double* omegas, std::size_t count, Eigen::MatrixXcd* out) {
+/// The batch loop of both full() overloads: `block(point)` is where G at omegas[point] goes (n x
+/// m complex, column-major), `pivoted(point)` computes that point by the pivoting workspace instead.
+template <class Block, class Pivoted>
+std::size_t ResponseBatch::run_batches(const double* omegas, std::size_t count, Block block, Pivoted pivoted) {
   Storage& s = *storage_;
-  pivoted_points_ = 0;
-  for (std::size_t f = 0; f < count; ++f)
-    if (out[f].rows() != s.n || out[f].cols() != s.m) out[f].resize(s.n, s.m);
+  std::size_t pivoted_points = 0;
   if (s.closed_loop || s.n > max_batched_dofs || s.n == 0 || s.m == 0) {
-    for (std::size_t f = 0; f < count; ++f) s.pivoting.full(omegas[f], out[f]);
-    return;
+    for (std::size_t f = 0; f < count; ++f) pivoted(f);
+    return 0;
   }
   const BatchKernel& kernel = batch_kernel();
   const auto w = static_cast<std::size_t>(kernel.lanes);
@@ -162,15 +163,37 @@ void ResponseBatch::full(const double* omegas, std::size_t count, Eigen::MatrixX
     for (std::size_t f = 0; f < w; ++f) {
       const std::size_t point = first + std::min(f, used - 1);
       s.omega[f] = omegas[point];
-      destination[f] = f < used ? reinterpret_cast<double*>(out[point].data()) : s.spare.get();
+      destination[f] = f < used ? block(point) : s.spare.get();
     }
     const unsigned exchanged = kernel.run(a);
     for (std::size_t f = 0; f < used; ++f)
       if (exchanged & (1u << f)) {
-        s.pivoting.full(omegas[first + f], out[first + f]);
-        ++pivoted_points_;
+        pivoted(first + f);
+        ++pivoted_points;
       }
   }
+  return pivoted_points;
+}
+
+void ResponseBatch::full(const double* omegas, std::size_t count, Eigen::MatrixXcd* out) {
+  Storage& s = *storage_;
+  for (std::size_t f = 0; f < count; ++f)
+    if (out[f].rows() != s.n || out[f].cols() != s.m) out[f].resize(s.n, s.m);
+  pivoted_points_ = run_batches(
+      omegas, count, [&](std::size_t point) { return reinterpret_cast<double*>(out[point].data()); },
+      [&](std::size_t point) { s.pivoting.full(omegas[point], out[point]); });
+}
+
+void ResponseBatch::full(const double* omegas, std::size_t count, std::complex<double>* out) {
+  Storage& s = *storage_;
+  const auto block_size = static_cast<std::size_t>(s.n * s.m);
+  Eigen::MatrixXcd g;
+  pivoted_points_ = run_batches(
+      omegas, count, [&](std::size_t point) { return reinterpret_cast<double*>(out + point * block_size); },
+      [&](std::size_t point) {
+        s.pivoting.full(omegas[point], g);
+        Eigen::Map<Eigen::MatrixXcd>(out + point * block_size, s.n, s.m) = g;
+      });
 }
 
 void ResponseBatch::full(const std::vector<double>& omegas, std::vector<Eigen::MatrixXcd>& out) {

@@ -1,5 +1,7 @@
 #include "tremor/studies/patient_input.hpp"
 
+#include "tremor/studies/fit_input_study.hpp"
+
 #include "tremor/objectives/tremor_objective.hpp"
 #include "tremor/problem/input_error.hpp"
 #include "tremor/studies/closed_loop.hpp"
@@ -56,6 +58,11 @@ void scale_input_to_patient(InterventionProblem& problem) {
   if (problem.objective.input_amplitude.size() == 0) problem.objective.input_amplitude = Eigen::VectorXd::Ones(m);
   problem.objective.input_amplitude *= sc.scale;
   problem.input_scaling = sc;
+}
+
+void apply_patient_input(InterventionProblem& problem) {
+  apply_measured_input(problem);
+  scale_input_to_patient(problem);
 }
 
 }  // namespace tremor

@@ -215,4 +215,26 @@ SweepStudy run_sweep_study(const InterventionProblem& problem) {
   return st;
 }
 
+SweepSize sweep_size(const InterventionProblem& problem) {
+  SweepSize z;
+  z.dofs = static_cast<double>(problem.model.dof_count());
+  z.additions = 3.0 * z.dofs + (problem.sweep.include_hand_mass && problem.model.hand_jacobian ? 1.0 : 0.0);
+  z.scales = static_cast<double>(problem.sweep.scales.size());
+  z.frequencies = problem.sweep.frequencies_hz.empty()
+                      ? defaults::grid_point_count(defaults::tremor_band_low_hz, defaults::tremor_band_high_hz, defaults::coarse_band_step_hz)
+                      : static_cast<double>(problem.sweep.frequencies_hz.size());
+  return z;
+}
+
+bool SweepSize::too_large() const { return ratios() > defaults::max_sweep_ratios; }
+
+std::string SweepSize::expected() const {
+  return "a sweep of at most " + defaults::count_text(defaults::max_sweep_ratios) + " tremor ratios (additions x scales x frequencies x DOF)";
+}
+
+std::string SweepSize::found() const {
+  return defaults::count_text(ratios()) + " (" + defaults::count_text(additions) + " x " + defaults::count_text(scales) + " x " +
+         defaults::count_text(frequencies) + " x " + defaults::count_text(dofs) + ")";
+}
+
 }  // namespace tremor

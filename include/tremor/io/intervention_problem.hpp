@@ -14,5 +14,8 @@ namespace tremor {
 /// expected, found) for anything malformed, including an intervention that cannot be applied
 /// (unknown DOF or muscle, reversed bounds, negative mass, a hand mass without a Jacobian).
 InterventionProblem load_intervention_problem(const std::string& path);
+/// The same from JSON text in memory (a Python dict, say): `source` names it in errors and
+/// reports, and the relative paths in it (models, measurements) resolve in `directory`.
+InterventionProblem parse_intervention_problem(const std::string& json_text, const std::string& source, const std::string& directory);
 
 }  // namespace tremor

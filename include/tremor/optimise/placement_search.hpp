@@ -110,7 +110,9 @@ struct SearchInputs {
 };
 
 /// Runs the search on `search.threads` threads; `progress(done, total)` is called from one thread
-/// at a time. The result does not depend on the thread count.
+/// at a time. The result does not depend on the thread count. An exception thrown by `progress`
+/// (a caller cancelling the search) or by a placement's optimisation stops the search once the
+/// placements being optimised are done, and is rethrown here.
 SearchResult search_placements(const SearchInputs& inputs, const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 /// Optimises the amounts of one placement (all starts); used by search_placements and tests.

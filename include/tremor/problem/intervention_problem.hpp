@@ -39,7 +39,11 @@ struct SweepSpec {
 };
 
 struct InterventionProblem {
+  /// `path` names the problem in errors and reports: its file, or what a caller called a problem
+  /// given as text. `directory` is where the relative paths in it (models, measurements) resolve:
+  /// the file's folder, or the caller's choice for text.
   std::string path, name, description;
+  std::string directory;
   std::string model_path;
   LimbModel model;
   /// "loop" and "reflex": open (the default) or the reflex loop closed, on the model and every

@@ -32,6 +32,10 @@ class ResponseBatch {
 
   /// G(j omegas[f]) into out[f] (n x m, resized only when its size differs), f < count.
   void full(const double* omegas_rad_s, std::size_t count, Eigen::MatrixXcd* out);
+  /// The same into one contiguous buffer of count blocks of n x m, each column-major (block f
+  /// starts at out + f n m), as a caller's array laid out (frequency, output, input) with
+  /// column-major matrices: the arrays of the Python module are written in place this way.
+  void full(const double* omegas_rad_s, std::size_t count, std::complex<double>* out);
   /// The same for a vector of frequencies; `out` is resized to omegas_rad_s.size().
   void full(const std::vector<double>& omegas_rad_s, std::vector<Eigen::MatrixXcd>& out);
 
@@ -44,6 +48,8 @@ class ResponseBatch {
 
  private:
   struct Storage;
+  template <class Block, class Pivoted>
+  std::size_t run_batches(const double* omegas, std::size_t count, Block block, Pivoted pivoted);
   std::unique_ptr<Storage> storage_;
   std::size_t pivoted_points_ = 0;
 };

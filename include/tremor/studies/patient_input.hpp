@@ -20,4 +20,9 @@ std::vector<double> baseline_in_units_of(const InterventionProblem& problem, con
 /// file, /objective/input/match) when the model has no tremor at the target.
 void scale_input_to_patient(InterventionProblem& problem);
 
+/// What every front end does after reading a problem: the input fitted to the patient's
+/// measurement ("objective/input/measurement", apply_measured_input of fit_input_study.hpp), then
+/// scaled to the patient's amplitude ("objective/input/match").
+void apply_patient_input(InterventionProblem& problem);
+
 }  // namespace tremor

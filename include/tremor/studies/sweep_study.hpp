@@ -89,6 +89,19 @@ struct SweepStudy {
   LoopSetting loop;  ///< open unless the problem closes the reflex loop
 };
 
+/// How many tremor ratios the problem's sweep computes, counted in floating point before anything
+/// is sized: additions (3 kinds x DOF, and the hand mass) x scales x frequencies x measured DOF.
+/// A sweep of more than defaults::max_sweep_ratios is refused by every front end, naming the
+/// problem's /sweep (or the option that changed it) with expected() and found().
+struct SweepSize {
+  double additions = 0, scales = 0, frequencies = 0, dofs = 0;
+  double ratios() const { return additions * scales * frequencies * dofs; }
+  bool too_large() const;
+  std::string expected() const;
+  std::string found() const;
+};
+SweepSize sweep_size(const InterventionProblem& problem);
+
 /// Runs the problem's sweep on its model and objective and derives everything above.
 SweepStudy run_sweep_study(const InterventionProblem& problem);
 /// The summary, cells, principles and own diagonals of an existing sweep (the part of
