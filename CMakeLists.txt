@@ -110,7 +110,9 @@ function(tremor_layer layer)
     # allocates differently under AddressSanitizer (it does not count on malloc's alignment), so
     # a matrix made in the library and freed by unsanitized code is a bad free. This reaches the
     # installed package's consumers.
-    target_compile_options(tremor_${layer} INTERFACE -fsanitize=address,undefined)
+    # A consumer with the property TREMOR_UNINSTRUMENTED (the tests' own code) links the runtimes
+    # without compiling for them, and allocates as the libraries do (EIGEN_MALLOC_ALREADY_ALIGNED=0).
+    target_compile_options(tremor_${layer} INTERFACE $<$<NOT:$<BOOL:$<TARGET_PROPERTY:TREMOR_UNINSTRUMENTED>>>:-fsanitize=address,undefined>)
     target_link_options(tremor_${layer} INTERFACE -fsanitize=address,undefined)
   endif()
   set_property(GLOBAL APPEND PROPERTY TREMOR_LAYERS tremor_${layer})
@@ -182,7 +184,7 @@ if(TREMOR_PYTHON)
   if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter of the module")
   endif()
-  add_subdirectory(src/python)
+  add_subdirectory(src/cli/python)
 endif()
 if(TREMOR_BUILD_TESTS)
   enable_testing()

@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-scripts/configure.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DTREMOR_SANITIZE=ON
+scripts/configure.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DTREMOR_SANITIZE=ON -DTREMOR_PYTHON=ON
 cmake --build build-asan -j2
 cd build-asan
 ctest -j2 --output-on-failure

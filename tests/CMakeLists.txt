@@ -20,6 +20,14 @@ set_target_properties(tremor_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_S
 target_compile_options(tremor_tests PRIVATE -O0)
 if(TREMOR_SANITIZE)
   target_link_libraries(tremor_tests PRIVATE tremor_sanitizer_defaults)
+  # Under the sanitizers the tests' own code (Catch2's expanded assertions, the set-up) is not
+  # instrumented: the libraries and the command it calls are, and the runtimes still watch every
+  # allocation, leak and bad free of the process. Instrumenting the test files made them compile
+  # about 1.75 times slower (26 s against 15 s for one batch) and checked nothing of the tool's.
+  # Eigen allocates there as in the instrumented files (which see __SANITIZE_ADDRESS__).
+  set_target_properties(tremor_tests PROPERTIES TREMOR_UNINSTRUMENTED ON)
+  target_compile_options(tremor_tests PRIVATE -fno-sanitize=all)
+  target_compile_definitions(tremor_tests PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=0)
 endif()
 catch_discover_tests(tremor_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
@@ -89,9 +97,13 @@ if(TREMOR_PYTHON)
       MPLBACKEND=Agg
       PYTHONDONTWRITEBYTECODE=1)
   if(TREMOR_SANITIZE)
+    # With libstdc++ preloaded too: the interpreter does not link it, and AddressSanitizer, started
+    # before it is loaded, would find no __cxa_throw to intercept (its CHECK fails at the first throw).
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime
                     OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND python_env LD_PRELOAD=${asan_runtime} ASAN_OPTIONS=detect_leaks=0)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE cxx_runtime
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_env LD_PRELOAD=${asan_runtime}:${cxx_runtime} ASAN_OPTIONS=detect_leaks=0)
   endif()
   file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
   foreach(file IN LISTS python_tests)

@@ -1,6 +1,6 @@
-// The Python module `tremor` (its compiled part, tremor._core): a front end beside the command
-// line. Like the command, it reads with io, computes with studies and formats with report; it adds
-// no physics of its own. Shared between the module's two files.
+// The Python module `tremor` (its compiled part, tremor._core): the cli layer's second front end,
+// beside the command. Like the command, it reads with io, computes with studies and takes its
+// documents from report; it adds no physics of its own. Shared between the module's two files.
 #pragma once
 
 #include "tremor/model/limb_model.hpp"
