@@ -13,7 +13,6 @@
 #include "tremor/report/files.hpp"
 #include "tremor/report/ranking_report.hpp"
 #include "tremor/report/sweep_report.hpp"
-#include "tremor/response/grid_error.hpp"
 #include "tremor/response/response_batch.hpp"
 #include "tremor/studies/evaluation_study.hpp"
 #include "tremor/studies/patient_input.hpp"
@@ -274,13 +273,12 @@ void translate_errors() {
     } catch (const InputError& e) {
       raise("InputError", errors().attr("InputError")(e.what(), e.file(), e.pointer(), e.expected(), e.found()));
     } catch (const ModelError& e) {
-      raise("ModelError", errors().attr("ModelError")(e.what(), e.pointer(), e.expected(), e.found()));
+      // A model made unphysical is the caller's design (the command's exit code 2).
+      raise("DesignError", errors().attr("DesignError")(e.what()));
     } catch (const DesignError& e) {
       raise("DesignError", errors().attr("DesignError")(e.what()));
     } catch (const ArgumentError& e) {
       raise("ArgumentError", errors().attr("ArgumentError")(e.what(), e.argument(), e.expected(), e.found()));
-    } catch (const GridError& e) {
-      raise("GridError", errors().attr("GridError")(e.what(), e.expected(), e.found()));
     } catch (const OutputError& e) {
       raise("OutputError", errors().attr("OutputError")(e.what()));
     } catch (const std::logic_error& e) {

@@ -26,7 +26,7 @@ from ._core import evaluate as _evaluate
 from ._core import load_model as _load_model
 from ._core import optimise as _optimise
 from ._core import sweep as _sweep
-from .errors import ArgumentError, DesignError, GridError, InputError, ModelError, OutputError, TremorError
+from .errors import ArgumentError, DesignError, InputError, OutputError, TremorError
 
 PathLike = Union[str, "os.PathLike[str]"]
 Problem = Union[PathLike, Mapping[str, Any]]
@@ -34,7 +34,7 @@ Progress = Callable[[int, int], Any]
 
 __all__ = [
     "Model", "load_model", "evaluate", "sweep", "optimise", "optimize", "Evaluation", "SweepResult", "Ranking",
-    "TremorError", "InputError", "ModelError", "DesignError", "ArgumentError", "GridError", "OutputError", "errors", "__version__",
+    "TremorError", "InputError", "DesignError", "ArgumentError", "OutputError", "errors", "__version__",
 ]
 
 

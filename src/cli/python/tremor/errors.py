@@ -1,7 +1,8 @@
 """The errors the tremor module raises, with the fields the command line prints.
 
 Every one is a TremorError; the input errors are also ValueErrors and an output error an OSError,
-so that code catching the built-in types keeps working.
+so that code catching the built-in types keeps working. Anything else the core refuses is a
+contract violation inside the tool, raised as RuntimeError("internal error: ...").
 """
 
 from __future__ import annotations
@@ -27,16 +28,6 @@ class InputError(TremorError, ValueError):
         self.found = found
 
 
-class ModelError(TremorError, ValueError):
-    """A model that a computation made unphysical; pointer is into the model's file format."""
-
-    def __init__(self, message: str, pointer: str, expected: str, found: str) -> None:
-        super().__init__(message)
-        self.pointer = pointer
-        self.expected = expected
-        self.found = found
-
-
 class DesignError(TremorError, ValueError):
     """A design that cannot be applied, or a closed reflex loop that is unstable."""
 
@@ -52,17 +43,8 @@ class ArgumentError(TremorError, ValueError):
         self.found = found
 
 
-class GridError(TremorError, ValueError):
-    """A frequency or time grid that cannot be built (too many points, a step that repeats them)."""
-
-    def __init__(self, message: str, expected: str, found: str) -> None:
-        super().__init__(message)
-        self.expected = expected
-        self.found = found
-
-
 class OutputError(TremorError, OSError):
     """A results folder that cannot be written (it exists without force=True, or is an input)."""
 
 
-__all__ = ["TremorError", "InputError", "ModelError", "DesignError", "ArgumentError", "GridError", "OutputError"]
+__all__ = ["TremorError", "InputError", "DesignError", "ArgumentError", "OutputError"]
