@@ -334,6 +334,7 @@ Every computation takes the loop keywords of the command line's --loop options:
   spindle_scale=kP or margin_fraction=F (kP = F x the spindle-gain margin, F in [0, 1)),
   and tendon_organs=True/False.
 )doc");
+  cls.attr("__module__") = "tremor";  // as users import it (tremor.Model), in help() and reprs
   cls.def_static(
          "from_dict",
          [](const py::dict& d, const std::string& source) {
