@@ -1,10 +1,11 @@
 """The Python module's overhead: Model.response over 1,000 frequencies from Python, beside the C++
 calls behind it, timed in the same process.
 
-    scripts/install-python.sh && python3 benchmarks/python_response.py [--frequencies 1000]
+    scripts/install-python.sh && taskset -c 1 python3 benchmarks/python_response.py [--frequencies 1000]
 
 Three timings of G(jw) of the default model (7 DOF x 15 muscles) over 0.1-12 Hz, each the best
-of --repeat rounds of --number calls (so other load on the machine inflates none of them):
+of --repeat rounds of --number calls, the rounds of the three interleaved (so that other load on
+the machine, or a change of clock speed, inflates none of them more than the others):
   python  tremor.Model.response(f): the array conversion, the argument checks, the new NumPy
           array and the batch kernel writing into it;
   batch   the same kernel into one preallocated C++ buffer, timed in C++ (no Python between the
@@ -38,9 +39,13 @@ def main() -> None:
     model = tremor.load_model(args.model)
     f = np.linspace(0.1, 12.0, args.frequencies)
     listed = list(f)
-    python = min(timeit.repeat(lambda: model.response(f), number=args.number, repeat=args.repeat)) / args.number
-    batch = min(_core._time_response_cpp(model, listed, args.number, "batch") for _ in range(args.repeat))
-    sweep = min(_core._time_response_cpp(model, listed, args.number, "sweep") for _ in range(args.repeat))
+    # The rounds of the three routes alternate, so that a change of clock speed or load during the
+    # run reaches all three alike.
+    python = batch = sweep = float("inf")
+    for _ in range(args.repeat):
+        python = min(python, timeit.timeit(lambda: model.response(f), number=args.number) / args.number)
+        batch = min(batch, _core._time_response_cpp(model, listed, args.number, "batch"))
+        sweep = min(sweep, _core._time_response_cpp(model, listed, args.number, "sweep"))
     print(f"G(jw) of {model.name} ({len(model.dofs)} x {len(model.muscles)}) at {args.frequencies} frequencies, "
           f"best of {args.repeat} rounds of {args.number} calls")
     print(f"{'route':<8}{'us per call':>14}{'us per frequency':>20}")
