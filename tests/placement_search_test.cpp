@@ -299,6 +299,34 @@ TEST_CASE("NLopt and Ipopt reach the same optimum on a smooth problem", "[search
   CHECK(((xa.array() > lo.array() + 1e-6) && (xa.array() < hi.array() - 1e-6)).any());
 }
 
+TEST_CASE("an exception from the progress callback stops the search after the placements in flight", "[search]") {
+  // How a caller cancels (the Python module on Ctrl-C): the search rethrows the callback's
+  // exception and optimises no further placement; a later search is unaffected.
+  struct Cancel {};
+  const InterventionProblem p = load_intervention_problem(test::source_path("problems/default.json"));
+  SearchInputs in = search_inputs(p);
+  for (int threads : {1, 2}) {
+    in.search.threads = threads;
+    // The callback runs on the search's threads (one at a time): it only records, the checks follow.
+    std::size_t thrown_at = 0, after_throw = 0;
+    CHECK_THROWS_AS(search_placements(in,
+                                      [&](std::size_t done, std::size_t) {
+                                        if (thrown_at > 0) ++after_throw;
+                                        if (done >= 5) {
+                                          thrown_at = done;
+                                          throw Cancel{};
+                                        }
+                                      }),
+                    Cancel);
+    CHECK(after_throw == 0);  // no report after the one that threw
+    CHECK(thrown_at >= 5);
+    CHECK(thrown_at < 5 + static_cast<std::size_t>(threads));
+  }
+  in.search.threads = 2;
+  const SearchResult whole = search_placements(in);
+  CHECK(whole.placements.size() == 128);
+}
+
 TEST_CASE("the ranking does not depend on the thread count and is reproducible", "[search]") {
   const InterventionProblem p = load_intervention_problem(test::source_path("problems/default.json"));
   SearchInputs in = search_inputs(p);

@@ -132,6 +132,38 @@ TEST_CASE("ResponseBatch hands the lanes that need a row exchange to the pivotin
   CHECK(worst_difference(free, {10.0, 20.0}, {got[1], got[2]}) < 1e-12);
 }
 
+TEST_CASE("ResponseBatch into one contiguous buffer equals the matrices, lanes exchanged and closed loop included", "[response][batch]") {
+  // Each frequency's block column-major at out + f n m, the matrices overload's G: on the lanes the
+  // batch computes, on the lanes it hands to the pivoting kernel, and point by point in closed loop
+  // (to rounding only: the pivoting kernel first tries the pivot order of its previous call).
+  LimbModel exchanging = test::two_dof_model(0.004);
+  exchanging.inertia << 0.01, 0.05, 0.05, 1.0;
+  LimbModel arm = load_model(test::source_path("problems/models/corie2019_default.json"));
+  LimbModel closed = load_model(test::source_path("problems/models/lab_posture_1.json"));
+  closed.feedback->closed = true;
+  closed.feedback->spindle_scale = 0.1;
+  closed.feedback->gto_scale = 1.0;
+  const std::vector<double> omegas = omega_grid(0.0, 12.0, 13);
+  for (const LimbModel* m : {&exchanging, &arm, &closed}) {
+    ResponseBatch batch(*m);
+    std::vector<Eigen::MatrixXcd> matrices;
+    batch.full(omegas, matrices);
+    const std::size_t pivoted = batch.pivoted_points();
+    const auto block = static_cast<std::size_t>(m->dof_count() * m->muscle_count());
+    std::vector<Complex> buffer(omegas.size() * block, Complex(-1, -1));
+    batch.full(omegas.data(), omegas.size(), buffer.data());
+    CHECK(batch.pivoted_points() == pivoted);
+    for (std::size_t f = 0; f < omegas.size(); ++f) {
+      const Eigen::Map<const Eigen::MatrixXcd> got(buffer.data() + f * block, m->dof_count(), m->muscle_count());
+      CHECK(test::max_relative_difference(got, matrices[f], 1e-13 * matrices[f].cwiseAbs().maxCoeff()) < 1e-12);
+    }
+  }
+  ResponseBatch exchanging_batch(exchanging);
+  std::vector<Complex> buffer(omegas.size() * static_cast<std::size_t>(exchanging.dof_count() * exchanging.muscle_count()));
+  exchanging_batch.full(omegas.data(), omegas.size(), buffer.data());
+  CHECK(exchanging_batch.pivoted_points() > 0);  // the pivoting kernel's path was taken
+}
+
 TEST_CASE("ResponseBatch on other sizes: 1 DOF, 10 DOFs (size at run time) and 40 DOFs (point by point)", "[response][batch]") {
   const std::vector<double> omegas = omega_grid(0.5, 15.0, 37);
   std::vector<Eigen::MatrixXcd> got;
