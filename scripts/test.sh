@@ -7,8 +7,9 @@
 # Measured on an idle 2-core machine, from a fresh clone with the packages installed: this command
 # took 14 min 48 s (the sanitized build, with the Python module, about 9 min; its suite of 406 tests,
 # the module's pytest files among them, 4 min 9 s; the fuzz build and its runs of 10 s per harness
-# about 1.5 min); installing the packages on a fresh machine adds about 1 min (48 s here for the
-# Python module's). The Release build and its suite would add about 5.5 min, and CI's machine has
+# about 1.5 min); a second run, when the machine compiled 40% slower (the same build took 1324 s
+# of CPU instead of 934), took 17 min 6 s. Installing the packages on a fresh machine adds about
+# 1 min (48 s here for the Python module's). The Release build and its suite would add about 5.5 min, and CI's machine has
 # run about 4-13% slower than this one, beyond its budget of 20. So CI runs the stricter suite: it
 # compiles the same sources, with every response kernel, and compares its results with the
 # committed ones, which the Release build wrote.
