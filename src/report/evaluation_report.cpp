@@ -376,7 +376,8 @@ Section introduction(const EvaluationResult& r) {
   if (!r.problem_description.empty()) s.text(r.problem_description);
   s.text("**Objective:** " + objective_text(r.objective, r.muscles, r.input_scaling) + ". Baseline value **" +
          sig(objective_display(r.objective, r.statistic) * r.baseline_objective, 4) + " " +
-         unit_of(r.objective) + "**.");
+         unit_of(r.objective) + "**." +
+         (r.measurement_path ? fitted_input_sentence(*r.measurement_path) : std::string()));
   s.text(constraints_paragraph(r.constraint_spec));
   if (r.loop.closed) {
     std::string margins;

@@ -417,8 +417,7 @@ std::string baseline_paragraph(const InterventionProblem& problem, const Ranking
                   unit_of(problem.objective) + " (" + word + "), with the " +
                   input_text(problem.objective, problem.model.muscle_count(), problem.input_scaling) + ".";
   if (problem.measurement)
-    t += " The input is fitted to the patient's measured tremor (`" + problem.measurement->path +
-         "`: the regularised estimate of `tremor fit-input`), so the amplitudes are the patient's.";
+    t += fitted_input_sentence(problem.measurement->path);
   else if (!problem.input_scaling)
     t += " Without a measured tremor to scale it to (objective/input/match), read the relative changes: the amplitudes are those of "
          "that input.";

@@ -47,4 +47,9 @@ Json input_scaling_json(const InputScaling& sc) {
   return j;
 }
 
+std::string fitted_input_sentence(const std::string& measurement_path) {
+  return " The input is fitted to the patient's measured tremor (`" + measurement_path +
+         "`: the regularised estimate of `tremor fit-input`), so the amplitudes are the patient's.";
+}
+
 }  // namespace tremor::report_detail

@@ -31,6 +31,9 @@ inline double objective_display(const TremorObjectiveSpec& spec, AmplitudeStatis
 /// The input in words: its pattern in %MVC (1 a.u. = 100 %MVC, the muscle's full peak force) and,
 /// when it was scaled to a patient's measured tremor, to what.
 std::string input_text(const TremorObjectiveSpec& spec, std::size_t muscles, const std::optional<InputScaling>& scaling);
+/// " The input is fitted to the patient's measured tremor (`PATH`: ...)": for an input fitted to a
+/// measurement (objective/input/measurement), in the ranking and evaluation reports.
+std::string fitted_input_sentence(const std::string& measurement_path);
 /// The hand's acceleration (m/s^2) of a displacement amplitude (mm) at a frequency.
 double hand_acceleration_m_s2(double displacement_mm, double frequency_hz);
 /// The scale a patient's measured tremor gave the input: target, scale, the model's match, misfit.

@@ -49,6 +49,7 @@ EvaluationResult describe_problem(const InterventionProblem& p) {
   r.model_path = p.model_path;
   r.objective = resolve(p.objective, p.model);
   r.input_scaling = p.input_scaling;
+  if (p.measurement) r.measurement_path = p.measurement->path;
   r.statistic = p.report_statistic;
   r.constraint_spec = p.constraints;
   r.dofs = p.model.dof_names;

@@ -77,6 +77,19 @@ def test_a_dict_is_the_same_problem_as_its_file():
     assert list(frame["label"]) == [d["label"] for d in from_file["designs"]]
 
 
+def test_a_dict_naming_a_measurement_resolves_it_in_base_dir_and_the_report_says_so(tmp_path):
+    """problems/patient_example.json (its input fitted to a measured tremor) as a dict, with the
+    best device of its ranking as an intervention: the measurement is found relative to base_dir,
+    and the evaluation report says the input is the fitted one."""
+    problem = json.loads((PROBLEMS / "patient_example.json").read_text())
+    problem["interventions"] = [{"kind": "joint_impedance", "dof": "WFE", "damping": 0.02}]
+    got = tremor.evaluate(problem, base_dir=PROBLEMS, out=tmp_path / "patient")
+    assert got["designs"][0]["reduction_percent"] > 0
+    report = (tmp_path / "patient" / "report.md").read_text()
+    assert "The input is fitted to the patient's measured tremor (`" in report
+    assert "measurements/patient_example.json" in report
+
+
 def test_results_folder_written_as_the_command_writes_it(tmp_path):
     out = tmp_path / "results" / "example"
     got = tremor.evaluate(PROBLEMS / "evaluate_example.json", out=out)

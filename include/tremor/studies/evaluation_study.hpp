@@ -54,6 +54,7 @@ struct EvaluationResult {
   std::string problem_name, problem_description, problem_path, model_name, model_path;
   TremorObjectiveSpec objective;  ///< resolved
   std::optional<InputScaling> input_scaling;  ///< the problem's, when its input was scaled to a patient's tremor
+  std::optional<std::string> measurement_path;  ///< the measurement the input was fitted to (objective/input/measurement)
   AmplitudeStatistic statistic = AmplitudeStatistic::peak;  ///< how the reports state amplitudes
   ConstraintSpec constraint_spec;
   std::vector<std::string> dofs, muscles;
