@@ -111,7 +111,8 @@ function(tremor_layer layer)
     # a matrix made in the library and freed by unsanitized code is a bad free. This reaches the
     # installed package's consumers.
     # A consumer with the property TREMOR_UNINSTRUMENTED (the tests' own code) links the runtimes
-    # without compiling for them, and allocates as the libraries do (EIGEN_MALLOC_ALREADY_ALIGNED=0).
+    # without compiling for them; it then defines EIGEN_MALLOC_ALREADY_ALIGNED=0 itself, so that it
+    # allocates as the libraries do.
     target_compile_options(tremor_${layer} INTERFACE $<$<NOT:$<BOOL:$<TARGET_PROPERTY:TREMOR_UNINSTRUMENTED>>>:-fsanitize=address,undefined>)
     target_link_options(tremor_${layer} INTERFACE -fsanitize=address,undefined)
   endif()

@@ -23,6 +23,13 @@ def test_quickstart_runs_and_answers_the_default_question(tmp_path):
     assert "best of 128 placements: orthosis@WRUD, distal tremor reduced by 16.5%" in out
     assert "evaluated: objective" in out and "(16.5% less), feasible: True" in out
     assert "toxin@FCU,ECR" in out and "FCU reduction 50%" in out
+    # The peak it prints (on its 0.05 Hz grid) is the model's resonance of the pair (a 0.02 Hz search).
+    import re
+
+    import tremor
+    printed = float(re.search(r"FCU -> WFE peaks at ([0-9.]+) Hz", out).group(1))
+    model = tremor.load_model(SOURCE / "problems/models/corie2019_default.json")
+    assert printed == pytest.approx(model.resonance()[model.dofs.index("WFE"), model.muscles.index("FCU")], abs=0.05)
 
 
 @pytest.mark.skipif("TREMOR_BUILD_DIR" not in os.environ, reason="run by CTest, which names the build folder")

@@ -4,6 +4,7 @@ JSON and against an independent NumPy evaluation of G."""
 from __future__ import annotations
 
 import io
+import json
 import threading
 
 import numpy as np
@@ -102,6 +103,20 @@ def test_modes_and_resonance_equal_the_commands_json(default_model):
     poles = np.array([p["re"] + 1j * p["im"] for p in d["poles"]])
     np.testing.assert_allclose(modes["poles"], poles, rtol=1e-12)
     np.testing.assert_allclose(default_model.resonance(), np.array(d["resonance_hz"], dtype=float), rtol=1e-12, atol=1e-12)
+
+
+def test_reflex_margin_equals_the_commands(default_model):
+    path = SOURCE / "problems/models/lab_posture_1.json"
+    d = cli_json("modes", "--model", path, "--loop", "closed", "--margin-fraction", "0.5", "--format", "json")["reflex_loop"]
+    margin = tremor.load_model(path).reflex_margin()
+    assert margin["margin"] == pytest.approx(d["margin"], rel=1e-12)
+    assert margin["frequency_hz"] == pytest.approx(d["margin_frequency_hz"], rel=1e-12)
+    assert margin["confirmed"] is d["margin_confirmed"] is True
+    closed = tremor.load_model(path).with_loop("closed", margin_fraction=0.5)
+    assert closed.to_dict()["feedback"]["spindle_scale"] == pytest.approx(d["spindle_scale"], rel=1e-12)
+    # The file's posture, as read.
+    file_posture = json.loads(DEFAULT_MODEL.read_text())["posture_rad"]
+    np.testing.assert_array_equal(default_model.posture, file_posture)
 
 
 def test_impulse_and_simulate_equal_the_commands_outputs(default_model):

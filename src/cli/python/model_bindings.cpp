@@ -63,15 +63,18 @@ struct LoopArgs {
   bool tendon_organs = true;
 };
 
-LimbModel with_loop_args(const LimbModel& model, const LoopArgs& a) {
+/// The model with its loop as the keywords ask, or nothing when they leave it as it is (the
+/// caller then uses its own, uncopied). Called holding the GIL; the margin is found without it.
+std::optional<LimbModel> with_loop_args(const LimbModel& model, const LoopArgs& a) {
   const bool scale_given = a.spindle_scale || a.margin_fraction;
   if (!a.loop) {
     if (scale_given) throw ArgumentError("spindle_scale, margin_fraction", "loop=\"closed\" beside them", "no loop");
-    return model;
+    return std::nullopt;
   }
   if (*a.loop != "open" && *a.loop != "closed") throw ArgumentError("loop", "\"open\" or \"closed\"", "'" + *a.loop + "'");
   if (*a.loop == "open") {
     if (scale_given) throw ArgumentError("spindle_scale, margin_fraction", "loop=\"closed\" beside them", "loop=\"open\"");
+    if (!model.closed_loop()) return std::nullopt;
     LimbModel open = model;
     if (open.feedback) open.feedback->closed = false;
     return open;
@@ -90,6 +93,7 @@ LimbModel with_loop_args(const LimbModel& model, const LoopArgs& a) {
   spec.tendon_organ_scale = a.tendon_organs ? 1.0 : 0.0;
   LoopSetting setting;
   try {
+    py::gil_scoped_release release;
     return close_loop(model, spec, "model " + model.name, setting);
   } catch (const InputError& e) {
     throw ArgumentError(which, e.expected(), e.found());
@@ -127,7 +131,8 @@ std::vector<double> frequencies_of(const py::array_t<double, py::array::c_style 
 py::array response(const LimbModel& base, const py::array_t<double, py::array::c_style | py::array::forcecast>& frequencies_hz,
                    const std::string& submodel_name, const LoopArgs& loop) {
   const std::vector<double> freqs = frequencies_of(frequencies_hz);
-  const LimbModel model = with_loop_args(base, loop);
+  const std::optional<LimbModel> looped = with_loop_args(base, loop);
+  const LimbModel& model = looped ? *looped : base;
   const Submodel submodel = submodel_of(submodel_name, model);
   const auto rows = static_cast<py::ssize_t>(output_names(model, submodel).size());
   const auto cols = static_cast<py::ssize_t>(input_names(model, submodel).size());
@@ -149,7 +154,8 @@ py::array response(const LimbModel& base, const py::array_t<double, py::array::c
 }
 
 py::dict modes(const LimbModel& base, const LoopArgs& loop) {
-  const LimbModel model = with_loop_args(base, loop);
+  const std::optional<LimbModel> looped = with_loop_args(base, loop);
+  const LimbModel& model = looped ? *looped : base;
   ImpedanceModes m;
   {
     py::gil_scoped_release release;
@@ -170,7 +176,8 @@ Eigen::MatrixXd resonance(const LimbModel& base, double max_frequency_hz, const 
   } catch (const GridError& e) {
     throw ArgumentError("max_frequency_hz", e.expected() + " (a search every " + number_text(ro.grid_step_hz) + " Hz)", e.found());
   }
-  const LimbModel model = with_loop_args(base, loop);
+  const std::optional<LimbModel> looped = with_loop_args(base, loop);
+  const LimbModel& model = looped ? *looped : base;
   py::gil_scoped_release release;
   return resonance_frequencies(model, Submodel::full, ro);
 }
@@ -201,7 +208,8 @@ void check_record(double duration_s, double dt_s, const char* duration_name) {
 py::dict impulse(const LimbModel& base, double dt_s, double duration_s, const LoopArgs& loop) {
   if (!(std::isfinite(dt_s) && dt_s > 0)) throw ArgumentError("dt_s", "a positive time step (s)", number_text(dt_s));
   if (!(std::isfinite(duration_s) && duration_s >= 0)) throw ArgumentError("duration_s", "a non-negative duration (s)", number_text(duration_s));
-  const LimbModel model = with_loop_args(base, loop);
+  const std::optional<LimbModel> looped = with_loop_args(base, loop);
+  const LimbModel& model = looped ? *looped : base;
   ImpulseOptions io;
   io.dt_s = dt_s;
   io.duration_s = duration_s;
@@ -284,7 +292,8 @@ py::dict simulate(const LimbModel& base, const std::optional<Eigen::MatrixXd>& g
   } else {
     activity = pulse_activity(base, pulses, dt_s);
   }
-  const LimbModel model = with_loop_args(base, loop);
+  const std::optional<LimbModel> looped = with_loop_args(base, loop);
+  const LimbModel& model = looped ? *looped : base;
   Simulation sim;
   {
     py::gil_scoped_release release;
@@ -396,9 +405,8 @@ Every computation takes the loop keywords of the command line's --loop options:
           "with_loop",
           [](const LimbModel& self, std::optional<std::string> loop, std::optional<double> spindle_scale, std::optional<double> margin_fraction,
              bool tendon_organs) {
-            const LoopArgs a{std::move(loop), spindle_scale, margin_fraction, tendon_organs};
-            py::gil_scoped_release release;
-            return std::make_shared<LimbModel>(with_loop_args(self, a));
+            std::optional<LimbModel> looped = with_loop_args(self, LoopArgs{std::move(loop), spindle_scale, margin_fraction, tendon_organs});
+            return std::make_shared<LimbModel>(looped ? std::move(*looped) : self);
           },
           py::arg("loop"), py::kw_only(), py::arg("spindle_scale") = py::none(), py::arg("margin_fraction") = py::none(),
           py::arg("tendon_organs") = true,

@@ -142,27 +142,22 @@ std::unique_ptr<ResultsFolder> open_folder(const FolderArgs& f, const Interventi
   return std::make_unique<ResultsFolder>(*f.out, f.force, std::vector<std::filesystem::path>(inputs.begin(), inputs.end()));
 }
 
-py::object evaluate(const py::object& problem_arg, const std::string& directory, const FolderArgs& f, const py::object& progress) {
+/// What the three studies of a problem share: the problem read, `refuse` (its checks, before any
+/// work), the patient's input, the results folder opened, `run` (the study: its document, and its
+/// files written into the folder when there is one), then the folder committed unless a stop was
+/// asked for meanwhile. Returns the document, parsed.
+template <class Refuse, class Run>
+py::object run_problem_study(const py::object& problem_arg, const std::string& directory, const FolderArgs& f, const py::object& progress,
+                             Refuse refuse, Run run) {
   InterventionProblem problem = read_problem(problem_arg, directory);
+  refuse(problem);
   std::string json;
   Interruptible::run(
       [&](const Interruptible::Report& report) {
         apply_patient_input(problem);
-        if (problem.design.interventions.empty())
-          throw InputError(problem.path, "/interventions", "an \"interventions\" list with at least one intervention to evaluate", "none");
         const std::unique_ptr<ResultsFolder> folder = open_folder(f, problem);
-        report(0, 1);
-        EvaluationResult result;
-        try {
-          result = evaluate_problem(problem);
-        } catch (const DesignError& e) {
-          throw InputError(problem.path, "/interventions", "interventions that keep the model physical", e.what());
-        }
-        json = evaluation_json(result);
-        report(1, 1);
+        json = run(problem, report, folder.get());
         if (folder) {
-          write_evaluation_report(result, *folder, InterventionReportOptions{f.plots, f.gnuplot});
-          if (result.designed_model) folder->write("designed_model.json", model_to_json(*result.designed_model));
           report(0, 0);  // a stop asked for while the files were written leaves none of them
           folder->commit();
         }
@@ -171,71 +166,80 @@ py::object evaluate(const py::object& problem_arg, const std::string& directory,
   return json_loads(json);
 }
 
+py::object evaluate(const py::object& problem_arg, const std::string& directory, const FolderArgs& f, const py::object& progress) {
+  const auto refuse = [](const InterventionProblem& problem) {
+    if (problem.design.interventions.empty())
+      throw InputError(problem.path, "/interventions", "an \"interventions\" list with at least one intervention to evaluate", "none");
+  };
+  const auto run = [&f](const InterventionProblem& problem, const Interruptible::Report& report, const ResultsFolder* folder) {
+    report(0, 1);
+    EvaluationResult result;
+    try {
+      result = evaluate_problem(problem);
+    } catch (const DesignError& e) {
+      throw InputError(problem.path, "/interventions", "interventions that keep the model physical", e.what());
+    }
+    report(1, 1);
+    if (folder) {
+      write_evaluation_report(result, *folder, InterventionReportOptions{f.plots, f.gnuplot});
+      if (result.designed_model) folder->write("designed_model.json", model_to_json(*result.designed_model));
+    }
+    return evaluation_json(result);
+  };
+  return run_problem_study(problem_arg, directory, f, progress, refuse, run);
+}
+
 py::object sweep(const py::object& problem_arg, const std::string& directory, const FolderArgs& f, const py::object& progress) {
-  InterventionProblem problem = read_problem(problem_arg, directory);
-  std::string json;
-  Interruptible::run(
-      [&](const Interruptible::Report& report) {
-        apply_patient_input(problem);
-        if (const SweepSize size = sweep_size(problem); size.too_large()) throw InputError(problem.path, "/sweep", size.expected(), size.found());
-        const std::unique_ptr<ResultsFolder> folder = open_folder(f, problem);
-        report(0, 1);
-        SweepStudy result;
-        try {
-          result = run_sweep_study(problem);
-        } catch (const DesignError& e) {
-          throw InputError(problem.path, "/sweep/scales", "scales whose additions keep the model physical", e.what());
-        }
-        json = sweep_json(result, problem);
-        report(1, 1);
-        if (folder) {
-          write_sweep_report(result, problem, *folder, InterventionReportOptions{f.plots, f.gnuplot});
-          report(0, 0);
-          folder->commit();
-        }
-      },
-      progress);
-  return json_loads(json);
+  const auto refuse = [](const InterventionProblem& problem) {
+    if (const SweepSize size = sweep_size(problem); size.too_large()) throw InputError(problem.path, "/sweep", size.expected(), size.found());
+  };
+  const auto run = [&f](const InterventionProblem& problem, const Interruptible::Report& report, const ResultsFolder* folder) {
+    report(0, 1);
+    SweepStudy result;
+    try {
+      result = run_sweep_study(problem);
+    } catch (const DesignError& e) {
+      throw InputError(problem.path, "/sweep/scales", "scales whose additions keep the model physical", e.what());
+    }
+    report(1, 1);
+    if (folder) write_sweep_report(result, problem, *folder, InterventionReportOptions{f.plots, f.gnuplot});
+    return sweep_json(result, problem);
+  };
+  return run_problem_study(problem_arg, directory, f, progress, refuse, run);
 }
 
 py::object optimise(const py::object& problem_arg, const std::string& directory, std::optional<int> threads, std::optional<std::string> library,
                     std::optional<std::string> algorithm, const FolderArgs& f, const py::object& progress) {
-  InterventionProblem problem = read_problem(problem_arg, directory);
-  if (!problem.search) throw InputError(problem.path, "/candidates", "a list of candidate interventions for optimise", "none");
-  if (library) {
-    if (*library != "nlopt" && *library != "ipopt") throw ArgumentError("library", "\"nlopt\" or \"ipopt\"", "'" + *library + "'");
-    problem.search->optimiser.library = *library;
-  }
-  if (algorithm) {
-    if (problem.search->optimiser.library == "ipopt")
-      throw ArgumentError("algorithm", "no NLopt algorithm with the Ipopt library", "'" + *algorithm + "'");
-    if (!known_nlopt_algorithm(*algorithm))
-      throw ArgumentError("algorithm", "an NLopt algorithm name (offered: " + nlopt_algorithm_list() + ")", "'" + *algorithm + "'");
-    problem.search->optimiser.algorithm = *algorithm;
-  }
-  if (threads) {
-    if (*threads < 1 || *threads > 64) throw ArgumentError("threads", "a whole number from 1 to 64", std::to_string(*threads));
-    problem.search->threads = *threads;
-  }
-  std::string json;
-  Interruptible::run(
-      [&](const Interruptible::Report& report) {
-        apply_patient_input(problem);
-        const std::unique_ptr<ResultsFolder> folder = open_folder(f, problem);
-        const RankingStudy study = run_ranking_study(problem, report);
-        json = ranking_json(problem, study);
-        if (folder) {
-          RankingReportOptions ro;
-          ro.plots = f.plots;
-          ro.gnuplot = f.gnuplot;
-          write_ranking_report(problem, study, *folder, ro);
-          if (study.best_model) folder->write("best_model.json", model_to_json(*study.best_model));
-          report(0, 0);
-          folder->commit();
-        }
-      },
-      progress);
-  return json_loads(json);
+  const auto refuse = [&](InterventionProblem& problem) {
+    if (!problem.search) throw InputError(problem.path, "/candidates", "a list of candidate interventions for optimise", "none");
+    if (library) {
+      if (*library != "nlopt" && *library != "ipopt") throw ArgumentError("library", "\"nlopt\" or \"ipopt\"", "'" + *library + "'");
+      problem.search->optimiser.library = *library;
+    }
+    if (algorithm) {
+      if (problem.search->optimiser.library == "ipopt")
+        throw ArgumentError("algorithm", "no NLopt algorithm with the Ipopt library", "'" + *algorithm + "'");
+      if (!known_nlopt_algorithm(*algorithm))
+        throw ArgumentError("algorithm", "an NLopt algorithm name (offered: " + nlopt_algorithm_list() + ")", "'" + *algorithm + "'");
+      problem.search->optimiser.algorithm = *algorithm;
+    }
+    if (threads) {
+      if (*threads < 1 || *threads > 64) throw ArgumentError("threads", "a whole number from 1 to 64", std::to_string(*threads));
+      problem.search->threads = *threads;
+    }
+  };
+  const auto run = [&f](const InterventionProblem& problem, const Interruptible::Report& report, const ResultsFolder* folder) {
+    const RankingStudy study = run_ranking_study(problem, report);
+    if (folder) {
+      RankingReportOptions ro;
+      ro.plots = f.plots;
+      ro.gnuplot = f.gnuplot;
+      write_ranking_report(problem, study, *folder, ro);
+      if (study.best_model) folder->write("best_model.json", model_to_json(*study.best_model));
+    }
+    return ranking_json(problem, study);
+  };
+  return run_problem_study(problem_arg, directory, f, progress, refuse, run);
 }
 
 /// The benchmark's peer: seconds per call of the C++ routes behind Model.response("full"), timed
@@ -298,30 +302,22 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = TREMOR_VERSION;
   translate_errors();
   bind_model(m);
-  const auto folder_args = [](std::optional<std::string> out, bool force, bool plots, std::string gnuplot) {
-    return FolderArgs{std::move(out), force, plots, std::move(gnuplot)};
-  };
-  m.def(
-      "evaluate",
-      [folder_args](const py::object& problem, const std::string& directory, std::optional<std::string> out, bool force, bool plots,
-                    std::string gnuplot, const py::object& progress) {
-        return evaluate(problem, directory, folder_args(std::move(out), force, plots, std::move(gnuplot)), progress);
-      },
-      py::arg("problem"), py::arg("directory"), py::arg("out"), py::arg("force"), py::arg("plots"), py::arg("gnuplot"), py::arg("progress"));
-  m.def(
-      "sweep",
-      [folder_args](const py::object& problem, const std::string& directory, std::optional<std::string> out, bool force, bool plots,
-                    std::string gnuplot, const py::object& progress) {
-        return sweep(problem, directory, folder_args(std::move(out), force, plots, std::move(gnuplot)), progress);
-      },
-      py::arg("problem"), py::arg("directory"), py::arg("out"), py::arg("force"), py::arg("plots"), py::arg("gnuplot"), py::arg("progress"));
+  // evaluate and sweep take the same arguments; the package (tremor/__init__.py) documents them.
+  for (const auto& [name, study] : {std::pair{"evaluate", &evaluate}, std::pair{"sweep", &sweep}})
+    m.def(
+        name,
+        [study = study](const py::object& problem, const std::string& directory, std::optional<std::string> out, bool force, bool plots,
+                        std::string gnuplot, const py::object& progress) {
+          return study(problem, directory, FolderArgs{std::move(out), force, plots, std::move(gnuplot)}, progress);
+        },
+        py::arg("problem"), py::arg("directory"), py::arg("out"), py::arg("force"), py::arg("plots"), py::arg("gnuplot"), py::arg("progress"));
   m.def(
       "optimise",
-      [folder_args](const py::object& problem, const std::string& directory, std::optional<int> threads, std::optional<std::string> library,
-                    std::optional<std::string> algorithm, std::optional<std::string> out, bool force, bool plots, std::string gnuplot,
-                    const py::object& progress) {
+      [](const py::object& problem, const std::string& directory, std::optional<int> threads, std::optional<std::string> library,
+         std::optional<std::string> algorithm, std::optional<std::string> out, bool force, bool plots, std::string gnuplot,
+         const py::object& progress) {
         return optimise(problem, directory, threads, std::move(library), std::move(algorithm),
-                        folder_args(std::move(out), force, plots, std::move(gnuplot)), progress);
+                        FolderArgs{std::move(out), force, plots, std::move(gnuplot)}, progress);
       },
       py::arg("problem"), py::arg("directory"), py::arg("threads"), py::arg("library"), py::arg("algorithm"), py::arg("out"), py::arg("force"),
       py::arg("plots"), py::arg("gnuplot"), py::arg("progress"));

@@ -51,8 +51,8 @@ def _problem_arguments(problem: Problem, base_dir: Optional[PathLike]) -> tuple:
     if isinstance(problem, Mapping):
         return dict(problem), os.fspath(base_dir) if base_dir is not None else os.getcwd()
     if base_dir is not None:
-        raise ArgumentError("base_dir: expected no base_dir beside a problem file (its paths resolve in its folder), found one",
-                            "base_dir", "no base_dir beside a problem file (its paths resolve in its folder)", "one")
+        expected = "no base_dir beside a problem file (its paths resolve in its folder)"
+        raise ArgumentError(f"base_dir: expected {expected}, found one", "base_dir", expected, "one")
     return os.fspath(problem), ""
 
 
